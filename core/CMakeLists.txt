@@ -38,6 +38,7 @@ if(UNIX AND NOT CMAKE_CROSSCOMPILING)
 endif()
 
 include(src/motion/sources.cmake)
+include(src/protocol/sources.cmake)
 if(NOT RIMU_CORE_JIG_ONLY)
   include(src/math/sources.cmake)
   include(src/signal/sources.cmake)

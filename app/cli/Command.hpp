@@ -30,5 +30,9 @@ int runOptimize(const QStringList& arguments, Io& io);
 int runExport(const QStringList& arguments, Io& io);
 int runAlign(const QStringList& arguments, Io& io);
 int runReport(const QStringList& arguments, Io& io);
+int runAnalyze(const QStringList& arguments, Io& io);
+int runJig(const QStringList& arguments, Io& io);
+int runSim(const QStringList& arguments, Io& io);
+int runAcquire(const QStringList& arguments, Io& io);
 
 }  // namespace rimu::cli

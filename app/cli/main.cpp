@@ -31,6 +31,13 @@ constexpr Command kCommands[] = {
      &rimu::cli::runAlign},
     {"report", QT_TRANSLATE_NOOP("rimu", "Write an HTML or PDF report of filters on recordings (tables and plots)"),
      &rimu::cli::runReport},
+    {"analyze", QT_TRANSLATE_NOOP("rimu", "Quasi-static, long-term stability and magnetic-disturbance analyses"),
+     &rimu::cli::runAnalyze},
+    {"jig", QT_TRANSLATE_NOOP("rimu", "Check or preview a jig motion profile (JSON or JavaScript)"), &rimu::cli::runJig},
+    {"sim", QT_TRANSLATE_NOOP("rimu", "Run the simulated jig, RIMU or both (optionally on pseudo-terminals)"),
+     &rimu::cli::runSim},
+    {"acquire", QT_TRANSLATE_NOOP("rimu", "Run a profile on the jig while recording the RIMU into a session"),
+     &rimu::cli::runAcquire},
 };
 
 void printUsage(QTextStream& s) {
