@@ -26,3 +26,6 @@ add_test(NAME CsvImportFuzz
   COMMAND CsvImportFuzz -max_total_time=10 -timeout=5 -rss_limit_mb=2048 -print_final_stats=1
           -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/ "${_csv_work}" "${CMAKE_CURRENT_SOURCE_DIR}/corpus/csv")
 set_tests_properties(CsvImportFuzz PROPERTIES LABELS fuzz TIMEOUT 120)
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/protocol.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/matio.cmake)
