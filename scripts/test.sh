@@ -13,6 +13,6 @@ ctest --preset "$preset" "$@"
 # The libFuzzer targets need clang: a short run of each from its committed corpus (label fuzz).
 if [ $# -eq 0 ]; then
   cmake --preset host-fuzz >/dev/null
-  cmake --build --preset host-fuzz --target CsvImportFuzz -j "$(nproc)"
+  cmake --build --preset host-fuzz --target fuzzers -j "$(nproc)"
   ctest --test-dir build/host-fuzz -L fuzz --output-on-failure
 fi

@@ -7,6 +7,9 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core)
 
+# scripts/test.sh builds this one target; every fuzz target joins it with add_dependencies(fuzzers X).
+add_custom_target(fuzzers)
+
 set(_rimu_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
 
 # The CSV parser is compiled into the target from its sources: the host-fuzz preset does not build the app, so
@@ -19,6 +22,8 @@ target_include_directories(CsvImportFuzz PRIVATE ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(CsvImportFuzz PRIVATE rimu::core Qt6::Core)
 target_compile_options(CsvImportFuzz PRIVATE ${_rimu_fuzz_flags})
 target_link_options(CsvImportFuzz PRIVATE ${_rimu_fuzz_flags})
+
+add_dependencies(fuzzers CsvImportFuzz)
 
 set(_csv_work "${CMAKE_CURRENT_BINARY_DIR}/corpus-work/csv")
 file(MAKE_DIRECTORY "${_csv_work}")
