@@ -16,3 +16,7 @@ include(eval/sources.cmake)
 include(calib/sources.cmake)
 include(opt/sources.cmake)
 include(report/sources.cmake)
+# Our session files (SQLite, written by devices::SessionWriter) and the legacy scalings they share with the lab files.
+find_package(SQLite3 REQUIRED)
+target_sources(rimu_engine PRIVATE io/SessionSchema.hpp io/SessionImport.hpp io/SessionImport.cpp io/LegacyScaling.hpp)
+target_link_libraries(rimu_engine PRIVATE SQLite::SQLite3)
