@@ -173,6 +173,11 @@ constexpr JigCommand endMarker() {
 /// (−32768 … −32513). Compare as int16, never as `== 0x8000` (that only works with a 16-bit int).
 constexpr bool isEndMarkerBaseSpeed(int16_t speed) { return speed <= int16_t(-32513); }
 
+/// @brief True when a speed is the end marker's −32768 (`0x8000` on the wire): the firmware's end-of-list test
+/// `prog_speed == 0x8000` in `processCommands()`, for either motor. The original comparison only matches where
+/// `int` is 16 bits (§1.6 quirk 1); comparing as int16 gives the same answer on every target.
+constexpr bool isEndMarkerSpeed(int16_t speed) { return speed == kEndMarkerSpeed; }
+
 // ---------------------------------------------------------------------------------------------------------------
 // Duration
 // ---------------------------------------------------------------------------------------------------------------
