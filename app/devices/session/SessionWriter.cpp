@@ -254,7 +254,7 @@ bool SessionWriter::commit(std::deque<Row>& batch) {
                     for (int f = 0; f < es::kFieldCount; ++f) {
                         sqlite3_bind_null(s, 6 + f);
                     }
-                    for (int g = 0; g < static_cast<int>(es::Group::Count); ++g) {
+                    for (int g = 0; g < es::kGroupCount; ++g) {
                         if ((row.sample.present & es::groupBit(static_cast<es::Group>(g))) == 0) {
                             continue;
                         }

@@ -94,12 +94,12 @@ struct StreamOfGroup {
     const char* key;
 };
 constexpr StreamOfGroup kStreamGroups[] = {
-    {es::Group::LsmGyr, legacy::Sensor::LsmGyr, streams::kLsmGyr},
+    {es::Group::LsmGyro, legacy::Sensor::LsmGyr, streams::kLsmGyr},
     {es::Group::LsmAcc, legacy::Sensor::LsmAcc, streams::kLsmAcc},
     {es::Group::LisMag, legacy::Sensor::LisMag, streams::kLisMag},
     {es::Group::BnoAcc, legacy::Sensor::BnoAcc, streams::kBnoAcc},
     {es::Group::BnoMag, legacy::Sensor::BnoMag, streams::kBnoMag},
-    {es::Group::BnoGyr, legacy::Sensor::BnoGyr, streams::kBnoGyr},
+    {es::Group::BnoGyro, legacy::Sensor::BnoGyr, streams::kBnoGyr},
 };
 
 double parseNumber(const std::map<std::string, std::string>& meta, const char* key, const std::string& path) {

@@ -13,6 +13,8 @@
 /// - `events(id, rx_ns, device, kind, message)`: link states, byte slips, resyncs, decoder errors
 /// - `notes(id, wall_utc, text)`: operator notes
 
+#include "rimu/core/protocol/RimuLegacy.hpp"
+
 #include <cstdint>
 
 namespace rimu::engine::session {
@@ -65,8 +67,10 @@ inline constexpr const char* kFieldColumns[kFieldCount] = {
     "bno_acc_x", "bno_acc_y", "bno_acc_z", "bno_mag_x", "bno_mag_y", "bno_mag_z", "bno_gyr_x", "bno_gyr_y", "bno_gyr_z",
     "quat_w",    "quat_x",    "quat_y",    "quat_z",    "lsm_temp",  "bno_lin_x", "bno_lin_y", "bno_lin_z"};
 
-/// @brief Field groups (a bit each in `samples.present`): which sensors a packet carried.
-enum class Group : uint8_t { LsmGyr, LsmAcc, LisMag, BnoAcc, BnoMag, BnoGyr, BnoQuat, LsmTemp, BnoLinAcc, Count };
+/// Field groups (a bit each in `samples.present`): the fields of the legacy packets, one concept with the wire.
+using Group = core::protocol::RimuField;
+/// Number of groups.
+inline constexpr int kGroupCount = core::protocol::kRimuFieldCount;
 
 /// First field and field count of a group.
 struct GroupSpan {
@@ -75,12 +79,12 @@ struct GroupSpan {
 };
 
 /// Fields of each group, in `Group` order.
-inline constexpr GroupSpan kGroupFields[static_cast<int>(Group::Count)] = {
+inline constexpr GroupSpan kGroupFields[kGroupCount] = {
     {Field::LsmGyrX, 3}, {Field::LsmAccX, 3}, {Field::LisMagX, 3}, {Field::BnoAccX, 3},   {Field::BnoMagX, 3},
     {Field::BnoGyrX, 3}, {Field::QuatW, 4},   {Field::LsmTemp, 1}, {Field::BnoLinAccX, 3}};
 
 /// Bit of a group in `samples.present`.
-constexpr uint16_t groupBit(Group g) { return static_cast<uint16_t>(1u << static_cast<unsigned>(g)); }
+constexpr uint16_t groupBit(Group g) { return core::protocol::rimuFieldBit(g); }
 
 /// `jig.kind` values.
 namespace jigkind {

@@ -30,9 +30,9 @@ std::string tempPath(const std::string& name) {
     return p.string();
 }
 
-constexpr uint16_t kA5 = es::groupBit(es::Group::LsmGyr) | es::groupBit(es::Group::LsmAcc) |
+constexpr uint16_t kA5 = es::groupBit(es::Group::LsmGyro) | es::groupBit(es::Group::LsmAcc) |
                          es::groupBit(es::Group::LisMag) | es::groupBit(es::Group::BnoAcc) |
-                         es::groupBit(es::Group::BnoMag) | es::groupBit(es::Group::BnoGyr) |
+                         es::groupBit(es::Group::BnoMag) | es::groupBit(es::Group::BnoGyro) |
                          es::groupBit(es::Group::BnoQuat);
 
 SessionSample sampleAt(int k, uint16_t present) {
@@ -111,7 +111,7 @@ TEST(SessionImport, DeviceTimestampsAndPartialGroupsAndTemperature) {
         w.setMeta(es::metakey::kLabScaling, "aquire_bno4");
         for (int k = 0; k < 30; ++k) {
             // LSM every sample, LIS and temperature every 10th (as 0xA7 carries the LIS)
-            uint16_t present = es::groupBit(es::Group::LsmGyr) | es::groupBit(es::Group::LsmAcc);
+            uint16_t present = es::groupBit(es::Group::LsmGyro) | es::groupBit(es::Group::LsmAcc);
             if (k % 10 == 9) {
                 present =
                     static_cast<uint16_t>(present | es::groupBit(es::Group::LisMag) | es::groupBit(es::Group::LsmTemp));

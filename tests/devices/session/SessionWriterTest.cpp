@@ -91,9 +91,9 @@ TEST(SessionWriter, EveryKindOfRowReadsBackAsWritten) {
         SessionWriter w(path.string(), options);
         const uint8_t bytes[] = {0x53, 0xAC, 0xA5, 0x00, 0x4B, 0x00, 0xFF};
         w.appendRaw("rimu/tx", 5, bytes, sizeof bytes);
-        const uint16_t a5 = es::groupBit(es::Group::LsmGyr) | es::groupBit(es::Group::LsmAcc) |
+        const uint16_t a5 = es::groupBit(es::Group::LsmGyro) | es::groupBit(es::Group::LsmAcc) |
                             es::groupBit(es::Group::LisMag) | es::groupBit(es::Group::BnoAcc) |
-                            es::groupBit(es::Group::BnoMag) | es::groupBit(es::Group::BnoGyr) |
+                            es::groupBit(es::Group::BnoMag) | es::groupBit(es::Group::BnoGyro) |
                             es::groupBit(es::Group::BnoQuat);
         std::vector<SessionSample> batch;
         for (int64_t k = 0; k < 100; ++k) {
@@ -182,14 +182,14 @@ TEST(SessionWriter, AReaderSeesCommittedRowsWhileTheRunGoesOn) {
     const auto path = tempPath("live.rimu");
     SessionWriter w(path.string());
     for (int64_t k = 0; k < 500; ++k) {
-        w.appendSample("rimu", makeSample(k, es::groupBit(es::Group::LsmGyr)));
+        w.appendSample("rimu", makeSample(k, es::groupBit(es::Group::LsmGyro)));
     }
     ASSERT_TRUE(w.flush());
     Db db(path.string());
     EXPECT_EQ(db.value("SELECT count(*) FROM samples"), "500");
     EXPECT_EQ(db.value("SELECT value FROM meta WHERE key='closed_utc'"), "<none>");  // still open
     for (int64_t k = 500; k < 700; ++k) {
-        w.appendSample("rimu", makeSample(k, es::groupBit(es::Group::LsmGyr)));
+        w.appendSample("rimu", makeSample(k, es::groupBit(es::Group::LsmGyro)));
     }
     ASSERT_TRUE(w.flush());
     EXPECT_EQ(db.value("SELECT count(*) FROM samples"), "700");
@@ -211,7 +211,7 @@ TEST(SessionWriter, KillMinusNineLosesAtMostTheLastCommitInterval) {
         for (int64_t k = 0;; k += 10) {
             std::vector<SessionSample> batch;
             for (int64_t j = k; j < k + 10; ++j) {
-                batch.push_back(makeSample(j, es::groupBit(es::Group::LsmGyr) | es::groupBit(es::Group::BnoQuat)));
+                batch.push_back(makeSample(j, es::groupBit(es::Group::LsmGyro) | es::groupBit(es::Group::BnoQuat)));
             }
             w.appendSamples("rimu", batch);
             const int64_t last = k + 9;
