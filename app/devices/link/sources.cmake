@@ -9,4 +9,5 @@ target_sources(rimu_devices PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/PortSpec.hpp ${CMAKE_CURRENT_LIST_DIR}/PortSpec.cpp
   ${CMAKE_CURRENT_LIST_DIR}/StreamDecoder.hpp ${CMAKE_CURRENT_LIST_DIR}/StreamDecoder.cpp
   ${CMAKE_CURRENT_LIST_DIR}/DeviceLink.hpp ${CMAKE_CURRENT_LIST_DIR}/DeviceLink.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/LinkWorker.hpp ${CMAKE_CURRENT_LIST_DIR}/LinkWorker.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/LinkWorker.hpp ${CMAKE_CURRENT_LIST_DIR}/LinkWorker.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/ProtocolDecoders.hpp ${CMAKE_CURRENT_LIST_DIR}/ProtocolDecoders.cpp)

@@ -36,7 +36,7 @@ std::string exec(sqlite3* db, const std::string& sql) {
 std::string schemaSql() {
     std::string samples =
         "CREATE TABLE samples(id INTEGER PRIMARY KEY, device TEXT NOT NULL, rx_ns INTEGER NOT NULL, "
-        "device_us INTEGER, seq INTEGER, present INTEGER NOT NULL";
+        "device_us INTEGER, seq INTEGER, present INTEGER NOT NULL, flags INTEGER NOT NULL DEFAULT 0";
     for (const char* column : es::kFieldColumns) {
         samples += std::string(", ") + column + " INTEGER";
     }
@@ -211,8 +211,9 @@ void SessionWriter::addNote(const std::string& text) {
 }
 
 bool SessionWriter::commit(std::deque<Row>& batch) {
-    std::string insertSample = "INSERT INTO samples(device, rx_ns, device_us, seq, present";
-    std::string placeholders = "?,?,?,?,?";
+    constexpr int kFirstField = 7;  // bind index of the first field column
+    std::string insertSample = "INSERT INTO samples(device, rx_ns, device_us, seq, present, flags";
+    std::string placeholders = "?,?,?,?,?,?";
     for (const char* column : es::kFieldColumns) {
         insertSample += std::string(",") + column;
         placeholders += ",?";
@@ -251,8 +252,9 @@ bool SessionWriter::commit(std::deque<Row>& batch) {
                     }
                     sqlite3_bind_int64(s, 4, row.sample.seq);
                     sqlite3_bind_int(s, 5, row.sample.present);
+                    sqlite3_bind_int(s, 6, row.sample.flags);
                     for (int f = 0; f < es::kFieldCount; ++f) {
-                        sqlite3_bind_null(s, 6 + f);
+                        sqlite3_bind_null(s, kFirstField + f);
                     }
                     for (int g = 0; g < es::kGroupCount; ++g) {
                         if ((row.sample.present & es::groupBit(static_cast<es::Group>(g))) == 0) {
@@ -261,7 +263,7 @@ bool SessionWriter::commit(std::deque<Row>& batch) {
                         const es::GroupSpan span = es::kGroupFields[g];
                         for (int k = 0; k < span.count; ++k) {
                             const int f = static_cast<int>(span.first) + k;
-                            sqlite3_bind_int(s, 6 + f, row.sample.values[static_cast<size_t>(f)]);
+                            sqlite3_bind_int(s, kFirstField + f, row.sample.values[static_cast<size_t>(f)]);
                         }
                     }
                     break;

@@ -30,6 +30,7 @@ struct SessionSample {
     int64_t deviceUs = -1;  ///< device timestamp, µs (framed protocol); −1 when the device sends none
     int64_t seq = -1;       ///< packet sequence number (framed) or packet index (legacy)
     uint16_t present = 0;   ///< `engine::session::groupBit` of each group the packet carried
+    uint8_t flags = 0;      ///< core::protocol::RimuSampleFlag bits (implausible, first after a resync)
     std::array<int16_t, engine::session::kFieldCount> values{};  ///< raw counts, `engine::session::Field` order
 };
 

@@ -82,7 +82,9 @@ std::string columnText(sqlite3_stmt* s, int c) {
 
 struct SampleRow {
     std::optional<int64_t> deviceUs;
+    int64_t seq = -1;
     uint16_t present = 0;
+    uint8_t flags = 0;
     std::array<int16_t, es::kFieldCount> v{};
 };
 
@@ -209,7 +211,7 @@ Recording importSession(const std::string& path) {
     // Samples of the RIMU (the device named "rimu"), in arrival order.
     std::vector<SampleRow> rows;
     {
-        std::string sql = "SELECT device_us, present";
+        std::string sql = "SELECT device_us, present, seq, flags";
         for (const char* column : es::kFieldColumns) {
             sql += std::string(", ") + column;
         }
@@ -222,8 +224,10 @@ Recording importSession(const std::string& path) {
                 r.deviceUs = sqlite3_column_int64(s, 0);
             }
             r.present = static_cast<uint16_t>(sqlite3_column_int(s, 1));
+            r.seq = sqlite3_column_type(s, 2) == SQLITE_NULL ? -1 : sqlite3_column_int64(s, 2);
+            r.flags = static_cast<uint8_t>(sqlite3_column_int(s, 3));
             for (int f = 0; f < es::kFieldCount; ++f) {
-                const int64_t v = sqlite3_column_int64(s, 2 + f);
+                const int64_t v = sqlite3_column_int64(s, 4 + f);
                 if (v < -32768 || v > 32767) {
                     sqlite3_finalize(s);
                     fail(tr("%1: samples row %2: '%3' = %4 is not an int16 count")
@@ -240,17 +244,26 @@ Recording importSession(const std::string& path) {
     }
     const size_t n = rows.size();
 
-    // Time: the device's clock when every sample has it (framed protocol), else the lab's nominal k/fs.
+    // Time: the device's clock when every sample has it (framed protocol), else the packet number over fs as in the
+    // lab's files (t = (k−1)/fs), where the packet number counts the packets a resync found lost.
     bool deviceTime = n > 0;
-    for (const SampleRow& r : rows) {
-        deviceTime = deviceTime && r.deviceUs.has_value();
+    bool seqTime = n > 0;
+    for (size_t k = 0; k < n; ++k) {
+        deviceTime = deviceTime && rows[k].deviceUs.has_value();
+        seqTime = seqTime && rows[k].seq >= 0 && (k == 0 || rows[k].seq > rows[k - 1].seq);
     }
     rec.time.resize(n);
     for (size_t k = 0; k < n; ++k) {
-        rec.time[k] = deviceTime ? static_cast<double>(*rows[k].deviceUs - *rows[0].deviceUs) * 1e-6
-                                 : static_cast<double>(k) / rate;
+        if (deviceTime) {
+            rec.time[k] = static_cast<double>(*rows[k].deviceUs - *rows[0].deviceUs) * 1e-6;
+        } else {
+            const double index = seqTime ? static_cast<double>(rows[k].seq - rows[0].seq) : static_cast<double>(k);
+            rec.time[k] = index / rate;
+        }
     }
     rec.metadata["time_base"] = deviceTime ? "device timestamps" : "nominal k/fs";
+    // An implausible packet (a glitch, or while the decoder had lost sync) does not count.
+    auto usable = [&](size_t k) { return (rows[k].flags & core::protocol::kRimuSampleImplausible) == 0; };
 
     auto groupPresent = [&](es::Group g) {
         for (const SampleRow& r : rows) {
@@ -279,6 +292,9 @@ Recording importSession(const std::string& path) {
                 lastRaw = Vec3{static_cast<double>(rows[k].v[f0]), static_cast<double>(rows[k].v[f0 + 1]),
                                static_cast<double>(rows[k].v[f0 + 2])};
             } else {
+                st.valid[k] = 0;
+            }
+            if (!usable(k)) {
                 st.valid[k] = 0;
             }
             st.raw[k] = lastRaw;

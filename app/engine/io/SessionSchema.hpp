@@ -7,8 +7,9 @@
 /// Tables (all times are host steady-clock nanoseconds since the session's t0, `rx_ns`, taken at receipt):
 /// - `meta(key, value)`: format, versions, profile JSON, device info, calibrations, parameters, action code, ...
 /// - `raw(id, device, rx_ns, bytes)`: every byte received or sent, as chunks, before any decoding
-/// - `samples(id, device, rx_ns, device_us, seq, present, <one int16 column per field>)`: decoded RIMU samples
-///   in raw counts; NULL where the packet has no such field
+/// - `samples(id, device, rx_ns, device_us, seq, present, flags, <one int16 column per field>)`: decoded RIMU
+///   samples in raw counts, NULL where the packet has no such field; `seq` counts lost packets (t = seq/fs), `flags`
+///   are core::protocol::RimuSampleFlag bits (implausible, first after a resync)
 /// - `jig(id, rx_ns, kind, command_index, text)`: jig replies ('S', 'N', 'E', error texts) and what was sent
 /// - `events(id, rx_ns, device, kind, message)`: link states, byte slips, resyncs, decoder errors
 /// - `notes(id, wall_utc, text)`: operator notes

@@ -141,6 +141,28 @@ TEST(SessionImport, DeviceTimestampsAndPartialGroupsAndTemperature) {
     EXPECT_EQ(rec.stream("bno055.acc"), nullptr);
 }
 
+TEST(SessionImport, LostPacketsKeepTheTimeBaseAndImplausibleSamplesDoNotCount) {
+    const std::string path = tempPath("gaps.rimu");
+    {
+        SessionWriter w(path);
+        w.setMeta(es::metakey::kRimuRateHz, "100");
+        for (int k = 0; k < 20; ++k) {
+            SessionSample s = sampleAt(k < 10 ? k : k + 3, kA5);  // a resync found 3 packets lost after sample 9
+            s.flags = k == 5 ? uint8_t{1} : uint8_t{0};           // kRimuSampleImplausible
+            w.appendSample("rimu", s);
+        }
+        ASSERT_TRUE(w.close());
+    }
+    const auto rec = importSession(path);
+    ASSERT_EQ(rec.size(), 20u);
+    EXPECT_DOUBLE_EQ(rec.time[9], 0.09);
+    EXPECT_DOUBLE_EQ(rec.time[10], 0.13);
+    const auto& gyr = rec.streams.at("lsm6ds33.gyr");
+    EXPECT_EQ(gyr.valid[4], 1);
+    EXPECT_EQ(gyr.valid[5], 0);
+    EXPECT_EQ(rec.streams.at("bno055.mag").valid[5], 0);
+}
+
 void expectError(const std::string& path, const std::string& fragment) {
     try {
         importSession(path);
