@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: Apache-2.0
-add_executable(rimu main.cpp Command.hpp CliSupport.cpp CliSupport.hpp DemoCommand.cpp ExportCommand.cpp
+add_executable(rimu main.cpp Command.hpp CliSupport.cpp CliSupport.hpp Interrupt.cpp Interrupt.hpp DemoCommand.cpp ExportCommand.cpp
                OptimizeCommand.cpp)
 # Sub-commands of the engine, one list per owner.
 include(${CMAKE_CURRENT_SOURCE_DIR}/commands.cmake)

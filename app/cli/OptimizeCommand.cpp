@@ -5,6 +5,7 @@
 // "seconds", ...}. Ctrl-C stops the search and keeps the best point found so far.
 #include "cli/CliSupport.hpp"
 #include "cli/Command.hpp"
+#include "cli/Interrupt.hpp"
 #include "engine/Errors.hpp"
 #include "engine/opt/GeneticAlgorithm.hpp"
 #include "engine/opt/GridSearch.hpp"
@@ -19,17 +20,14 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <csignal>
 #include <functional>
 #include <limits>
+#include <optional>
 
 namespace rimu::cli {
 namespace {
 
 QString tr(const char* text) { return QCoreApplication::translate("rimu", text); }
-
-std::atomic<bool> g_cancel{false};
-extern "C" void onInterrupt(int /*signal*/) { g_cancel.store(true); }
 
 /// The one parameter a grid tunes when --param is not given (the dissertation's brute-force parameters).
 std::string defaultGridParameter(const std::string& filter) {
@@ -208,8 +206,8 @@ int runOptimize(const QStringList& arguments, Io& io) {
                 io.err.flush();
             }
         };
-        g_cancel.store(false);
-        std::signal(SIGINT, onInterrupt);
+        std::optional<InterruptGuard> interrupt;  // Ctrl-C cancels; the best so far is still reported
+        interrupt.emplace();
 
         if (method == QLatin1String("grid")) {
             const std::string name =
@@ -229,7 +227,8 @@ int runOptimize(const QStringList& arguments, Io& io) {
                     transform = [](double i) { return engine::dissertationCfCrossover(i); };
                 }
             }
-            result = engine::gridSearch({engine::GridAxis{name, values}}, trainCost, threads, progress, &g_cancel);
+            result = engine::gridSearch({engine::GridAxis{name, values}}, trainCost, threads, progress,
+                                        InterruptGuard::flag());
             for (auto& point : result.curve) {  // report the parameter the filter ran with
                 point.first[0] = transform(point.first[0]);
             }
@@ -253,18 +252,18 @@ int runOptimize(const QStringList& arguments, Io& io) {
                 ga.seed = static_cast<std::uint32_t>(parseInt(parser, seedOpt, 0));
                 ga.faithful = parser.isSet(faithfulOpt);
                 ga.threads = threads;
-                result = engine::geneticAlgorithm(space, trainCost, ga, progress, &g_cancel);
+                result = engine::geneticAlgorithm(space, trainCost, ga, progress, InterruptGuard::flag());
             } else {
                 engine::NloptOptions nl;
                 nl.maxEvaluations = parseInt(parser, evalsOpt, 1);
                 nl.seed = static_cast<std::uint32_t>(parseInt(parser, seedOpt, 0));
                 nl.logScale = std::all_of(space.lower.begin(), space.lower.end(), [](double v) { return v > 0.0; });
-                result = engine::nloptMinimize(space, trainCost, nl, progress, &g_cancel);
+                result = engine::nloptMinimize(space, trainCost, nl, progress, InterruptGuard::flag());
             }
         } else {
             throw engine::InputError(tr("--method: '%1' is not grid, ga or nlopt").arg(method).toStdString());
         }
-        std::signal(SIGINT, SIG_DFL);
+        interrupt.reset();
 
         QJsonObject doc;
         doc.insert(QStringLiteral("filter"), QString::fromStdString(filter));
@@ -318,7 +317,6 @@ int runOptimize(const QStringList& arguments, Io& io) {
         }
         return result.cancelled ? 130 : 0;
     } catch (const engine::InputError& e) {
-        std::signal(SIGINT, SIG_DFL);
         io.err << "rimu optimize: " << QString::fromStdString(e.what()) << "\n";
         return 1;
     }

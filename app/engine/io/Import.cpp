@@ -6,6 +6,7 @@
 #include "engine/io/CsvImport.hpp"
 #include "engine/io/Export.hpp"
 #include "engine/io/MatVariables.hpp"
+#include "engine/io/SessionImport.hpp"
 
 #include <QCoreApplication>
 #include <QString>
@@ -109,6 +110,9 @@ Recording loadRecording(const std::string& path) {
     if (!std::filesystem::exists(path, ec)) {
         fail(QCoreApplication::translate("rimu", "%1: no such file").arg(q(path)));
     }
+    if (looksLikeSqlite(path)) {
+        return importSession(path);
+    }
     const std::string h = head(path, 4096);
     if (detail::looksLikeMatFile(h)) {
         return loadMat(path);
@@ -116,7 +120,8 @@ Recording loadRecording(const std::string& path) {
     if (looksLikeText(h)) {
         return importCsv(path);
     }
-    fail(QCoreApplication::translate("rimu", "%1: unknown format: neither a MATLAB file (v5 or v7.3) nor CSV text%2")
+    fail(QCoreApplication::translate(
+             "rimu", "%1: unknown format: neither a MATLAB file (v5 or v7.3) , a RIMU session nor CSV text%2")
              .arg(q(path), h.empty() ? QCoreApplication::translate("rimu", " (the file is empty)") : QString()));
 }
 

@@ -350,10 +350,15 @@ Recording importSession(const std::string& path) {
             }
         }
         db.finishStep(rc, s, "jig");
-        if (startNs) {
+        // An aborted or cut-off run has fewer replies than commands + 1: its commands are kept, its incomplete
+        // timing is not (the evaluation needs every reply), and the metadata says so.
+        if (startNs && replies.size() == jig.commands.size() + 1) {
             for (int64_t r : replies) {
                 jig.replyTimes.push_back(static_cast<double>(r - *startNs) * 1e-9);
             }
+        } else {
+            rec.metadata["jig_incomplete"] =
+                std::to_string(replies.size()) + " of " + std::to_string(jig.commands.size() + 1) + " replies";
         }
         rec.jig = std::move(jig);
         rec.kind = RecordingKind::JigRun;
