@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 #include <sqlite3.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -260,6 +261,38 @@ TEST(SessionWriter, KillMinusNineLosesAtMostTheLastCommitInterval) {
     EXPECT_GE(maxSeq, mustHave) << "lost more than the last second";
     EXPECT_EQ(db.value("SELECT value FROM meta WHERE key='closed_utc'"), "<none>");
     EXPECT_EQ(db.value("SELECT value FROM meta WHERE key='format'"), es::kFormatName);
+}
+
+// A full disk (here: the file-size limit, which fails writes the same way) is reported, and the rows stay queued:
+// nothing appended is dropped while the writer keeps retrying.
+TEST(SessionWriter, AFullDiskIsReportedAndKeepsTheRowsQueued) {
+    const auto path = tempPath("full.rimu");
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        signal(SIGXFSZ, SIG_IGN);  // writes beyond the limit fail with EFBIG instead of killing the process
+        SessionWriterOptions options;
+        options.commitInterval = std::chrono::milliseconds(20);
+        SessionWriter w(path.string(), options);
+        if (!w.flush()) {
+            _exit(10);
+        }
+        const rlimit limit{200 * 1024, 200 * 1024};
+        setrlimit(RLIMIT_FSIZE, &limit);
+        std::vector<uint8_t> chunk(4096, 0xA5);
+        for (int64_t k = 0; k < 200; ++k) {  // 800 kB: far beyond the limit
+            w.appendRaw("rimu", k, chunk.data(), chunk.size());
+        }
+        const bool flushed = w.flush(std::chrono::milliseconds(1500));
+        const auto st = w.stats();
+        // Expected: not flushed, an error message, failed commits, and every row not committed still queued.
+        const bool ok = !flushed && !w.lastError().empty() && st.failedCommits > 0 && st.rawChunks + st.queued == 200;
+        _exit(ok ? 0 : 11);
+    }
+    int status = 0;
+    waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0);
 }
 
 }  // namespace
