@@ -346,6 +346,7 @@ bool SessionWriter::commit(std::deque<Row>& batch) {
     }
     ++m_stats.commits;
     m_committed += batch.size();
+    m_inFlight = 0;
     return true;
 }
 
@@ -358,6 +359,7 @@ void SessionWriter::run() {
             m_wake.wait_for(lock, m_options.commitInterval, [this] { return m_stop; });
             stopping = m_stop;
             batch.swap(m_queue);
+            m_inFlight = batch.size();
         }
         if (!batch.empty() && !commit(batch)) {
             // Keep the rows, in order, ahead of anything appended meanwhile; retry next interval.
@@ -365,6 +367,7 @@ void SessionWriter::run() {
             for (auto it = batch.rbegin(); it != batch.rend(); ++it) {
                 m_queue.push_front(std::move(*it));
             }
+            m_inFlight = 0;
             if (stopping) {
                 m_drained.notify_all();
                 return;
@@ -437,7 +440,7 @@ bool SessionWriter::close() {
 SessionWriterStats SessionWriter::stats() const {
     std::lock_guard<std::mutex> lock(m_mutex);
     SessionWriterStats s = m_stats;
-    s.queued = m_queue.size();
+    s.queued = m_queue.size() + m_inFlight;
     return s;
 }
 

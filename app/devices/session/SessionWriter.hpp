@@ -114,6 +114,7 @@ private:
     bool m_closed = false;
     uint64_t m_enqueued = 0;   // rows ever appended
     uint64_t m_committed = 0;  // rows ever committed
+    size_t m_inFlight = 0;     // rows taken from the queue by the commit in progress
     SessionWriterStats m_stats;
     std::string m_lastError;
     std::thread m_thread;
