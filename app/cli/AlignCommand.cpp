@@ -2,8 +2,11 @@
 // `rimu align YAW_RUN PITCH_RUN [--json OUT|-] [--sync FILE]` (product.md): the misalignment polynomials of
 // `yaw_compensation.m` / `pitch_compensation.m` (reference-method.md §5.7) with their 95 % coefficient intervals, and
 // optionally the time-synchronisation report of a jig run. `rimu align --sync FILE` prints the report alone.
-// The JSON has the shape `loadAlignmentPolynomials` reads ({"pol_yaw": {"coefficients": [p1..p5], ...}, ...}), so
-// it can be given to `rimu bench --alignment`. Exit status: 0 done, 1 bad input, 2 bad command line.
+// `rimu align --offset RUN [--filter NAME]` estimates the constant rotation between the IMU and the jig's top plate
+// from the static windows of a jig run (Markley averaging, calib/Alignment.hpp) instead of the polynomials.
+// The JSON has the shape `loadAlignmentPolynomials` reads ({"pol_yaw": {"coefficients": [p1..p5], ...}, ...}, or
+// {"offset": {"quaternion": [w, x, y, z], ...}}), so it can be given to `rimu bench --alignment`.
+// Exit status: 0 done, 1 bad input, 2 bad command line.
 #include "cli/CliSupport.hpp"
 #include "cli/Command.hpp"
 #include "engine/Errors.hpp"
@@ -19,6 +22,7 @@
 #include <QJsonObject>
 #include <QTemporaryFile>
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <memory>
@@ -93,6 +97,50 @@ void setSummary(QTextStream& out, const QString& file, const engine::AlignmentSe
     out << tr("  lags (samples): %1").arg(lags.join(QStringLiteral(", "))) << "\n";
 }
 
+void offsetSummary(QTextStream& out, const QString& file, const engine::ConstantOffsetFit& f) {
+    const engine::Quat& m = f.offset;
+    out << tr("Constant offset of %1 (%2 profile, filter %3, %4 static windows, lag %5 samples%6):")
+               .arg(file, qs(f.profile), qs(f.filter))
+               .arg(f.windows.size())
+               .arg(f.lag)
+               .arg(f.lagApplied || f.lag == 0 ? QString() : tr(", not applied"))
+        << "\n"
+        << tr("  q_off = [%1, %2, %3, %4]: 'ZXY' yaw %5°, roll %6°, pitch %7° (%8° in all)")
+               .arg(m.w, 0, 'f', 9)
+               .arg(m.x, 0, 'f', 9)
+               .arg(m.y, 0, 'f', 9)
+               .arg(m.z, 0, 'f', 9)
+               .arg(f.eulerDeg.x, 0, 'f', 4)
+               .arg(f.eulerDeg.y, 0, 'f', 4)
+               .arg(f.eulerDeg.z, 0, 'f', 4)
+               .arg(f.angleDeg, 0, 'f', 4)
+        << "\n"
+        << tr("  spread over the windows (σ): yaw %1°, roll %2°, pitch %3°")
+               .arg(f.spreadDeg.x, 0, 'f', 4)
+               .arg(f.spreadDeg.y, 0, 'f', 4)
+               .arg(f.spreadDeg.z, 0, 'f', 4)
+        << "\n"
+        << tr("  residual against the jig (RMS over the window samples): before yaw %1°, roll %2°, pitch %3° (%4° "
+              "in all); after yaw %5°, roll %6°, pitch %7° (%8°)")
+               .arg(f.residualBeforeDeg.x, 0, 'f', 4)
+               .arg(f.residualBeforeDeg.y, 0, 'f', 4)
+               .arg(f.residualBeforeDeg.z, 0, 'f', 4)
+               .arg(f.residualBeforeAngleDeg, 0, 'f', 4)
+               .arg(f.residualAfterDeg.x, 0, 'f', 4)
+               .arg(f.residualAfterDeg.y, 0, 'f', 4)
+               .arg(f.residualAfterDeg.z, 0, 'f', 4)
+               .arg(f.residualAfterAngleDeg, 0, 'f', 4)
+        << "\n";
+    if (!f.yawTurned || !f.pitchTurned) {
+        out << tr("  the jig did not turn about its %1 axis: the rotation about it is not observable (left at zero)")
+                   .arg(!f.yawTurned && !f.pitchTurned ? tr("yaw or pitch") : (!f.yawTurned ? tr("yaw") : tr("pitch")))
+            << "\n";
+    }
+    if (!f.converged) {
+        out << tr("  the iteration did not converge in %1 steps").arg(f.iterations) << "\n";
+    }
+}
+
 void syncSummary(QTextStream& out, const QString& file, const engine::TimeSyncReport& r) {
     out << tr("Time sync of %1 (%2 commands):").arg(file).arg(r.commands.size()) << "\n"
         << tr("  'E' − 'S' measured %1 s, reconstructed %2 s")
@@ -163,8 +211,17 @@ int runAlign(const QStringList& arguments, Io& io) {
     const QCommandLineOption syncOption(QStringLiteral("sync"),
                                         tr("Also report the command timing (replies vs reconstruction) of FILE."),
                                         QStringLiteral("FILE"));
-    parser.addOptions(
-        {jsonOption, profileOption, pitchProfileOption, scenarioOption, magCalOption, alignmentOption, syncOption});
+    const QCommandLineOption offsetOption(
+        QStringLiteral("offset"),
+        tr("Estimate the constant IMU-to-jig rotation from the static windows of RUN instead of the polynomials "
+           "(profile: default unless --profile is given)."),
+        QStringLiteral("RUN"));
+    const QCommandLineOption filterOption(
+        QStringLiteral("filter"),
+        tr("Estimator of --offset (default: bno when the run has the BNO055 quaternion, else madgwick)."),
+        QStringLiteral("NAME"));
+    parser.addOptions({jsonOption, profileOption, pitchProfileOption, scenarioOption, magCalOption, alignmentOption,
+                       syncOption, offsetOption, filterOption});
     if (!parser.parse(arguments)) {
         io.err << "rimu align: " << parser.errorText() << "\n";
         return kUsageError;
@@ -174,11 +231,32 @@ int runAlign(const QStringList& arguments, Io& io) {
         return 0;
     }
     const QStringList positional = parser.positionalArguments();
-    const bool syncOnly = positional.isEmpty() && parser.isSet(syncOption);
-    if (positional.size() != 2 && !syncOnly) {
-        io.err << tr("Usage: rimu align YAW_RUN PITCH_RUN [--json OUT|-] [--sync FILE] | rimu align --sync FILE")
+    const bool offsetMode = parser.isSet(offsetOption);
+    const bool syncOnly = positional.isEmpty() && parser.isSet(syncOption) && !offsetMode;
+    if ((positional.size() != 2 && !syncOnly && !offsetMode) || (offsetMode && !positional.isEmpty())) {
+        io.err << tr("Usage: rimu align YAW_RUN PITCH_RUN [--json OUT|-] [--sync FILE] | rimu align --sync FILE | "
+                     "rimu align --offset RUN [--filter NAME] [--json OUT|-]")
                << "\n";
         return kUsageError;
+    }
+    if (offsetMode && parser.isSet(alignmentOption)) {
+        io.err << tr("rimu align: --offset estimates the offset of the raw estimates; it takes no --alignment") << "\n";
+        return kUsageError;
+    }
+    if (parser.isSet(filterOption) && !offsetMode) {
+        io.err << tr("rimu align: --filter applies to --offset only (the polynomials average the five estimators)")
+               << "\n";
+        return kUsageError;
+    }
+    const std::string offsetFilter = parser.value(filterOption).trimmed().toLower().toStdString();
+    if (parser.isSet(filterOption)) {
+        const auto& names = engine::JigEvaluation::filterNames();
+        if (std::find(names.begin(), names.end(), offsetFilter) == names.end()) {
+            io.err << tr("rimu align: --filter: unknown filter '%1' (see rimu bench --list-filters)")
+                          .arg(parser.value(filterOption))
+                   << "\n";
+            return kUsageError;
+        }
     }
     engine::JigEvalOptions yawOptions;
     engine::JigEvalOptions pitchOptions;
@@ -193,6 +271,10 @@ int runAlign(const QStringList& arguments, Io& io) {
                       .arg(parser.value(pitchProfileOption))
                << "\n";
         return kUsageError;
+    }
+    if (offsetMode && !parser.isSet(profileOption)) {
+        yawOptions.profile =
+            engine::EvalProfile::Default;  // rest detection, robust lag: the dissertation never did this
     }
     uint8_t scenario = 8;
     if (!engine::scenarioFromName(parser.value(scenarioOption).toStdString(), scenario)) {
@@ -240,7 +322,26 @@ int runAlign(const QStringList& arguments, Io& io) {
         };
 
         QJsonObject json;
-        if (!syncOnly) {
+        if (offsetMode) {
+            const QString file = parser.value(offsetOption);
+            const PreparedRun run = prepare(file, yawOptions);
+            engine::OffsetOptions offsetOptions;
+            offsetOptions.filter = !offsetFilter.empty()           ? offsetFilter
+                                   : run.recording.bnoQuat.empty() ? std::string("madgwick")
+                                                                   : std::string("bno");
+            engine::ConstantOffsetFit fit = engine::fitConstantOffset(run.recording, *run.evaluation, offsetOptions);
+            std::vector<std::string> kept;
+            for (const std::string& n : fit.notes) {
+                if (n.find(zeroSet.fileName().toStdString()) == std::string::npos) {
+                    kept.push_back(n);
+                }
+            }
+            fit.notes = kept;
+            json = engine::constantOffsetToJson(fit, file.toStdString());
+            if (!jsonToStdout) {
+                offsetSummary(io.out, file, fit);
+            }
+        } else if (!syncOnly) {
             const QString& yawFile = positional.at(0);
             const QString& pitchFile = positional.at(1);
             const PreparedRun yawRun = prepare(yawFile, yawOptions);

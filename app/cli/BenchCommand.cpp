@@ -2,6 +2,8 @@
 // `rimu bench FILE... [--profile dissertation|default] [--scenario 1..8|iv] [--filters LIST] [--set NAME=VALUE]...
 // [--json OUT|-] [--list-filters] [--mag-cal FILE] [--alignment FILE]` (product.md): runs filters on recordings and
 // reports KTE/RMSE against the jig (jig runs) or the BROAD errors (recordings with an optical reference).
+// --alignment takes the polynomials and/or the constant offset of `rimu align` (the offset is removed from every
+// estimate before the initial orientation; the notes of the JSON say so).
 #include "cli/CliSupport.hpp"
 #include "cli/Command.hpp"
 #include "engine/Errors.hpp"

@@ -23,7 +23,10 @@ EvalOptionSet::EvalOptionSet()
                QStringLiteral("N"), QStringLiteral("8")),
       magCal(QStringLiteral("mag-cal"), tr("LIS3MDL calibration file (default: looked for next to each recording)."),
              QStringLiteral("FILE")),
-      alignment(QStringLiteral("alignment"), tr("Alignment polynomials file (default: next to each recording)."),
+      alignment(QStringLiteral("alignment"),
+                tr("Alignment file: polynomials (alignment_polynomials.csv or the JSON of rimu align) and/or a "
+                   "constant offset (the JSON of rimu align --offset). Default: alignment_polynomials.csv next to "
+                   "each recording."),
                 QStringLiteral("FILE")) {}
 
 void EvalOptionSet::addTo(QCommandLineParser& parser) const {

@@ -4,8 +4,10 @@
 /// Calibration results the engine applies and the wizards produce.
 
 #include "rimu/core/math/Matrix3.hpp"
+#include "rimu/core/math/Quaternion.hpp"
 
 #include <array>
+#include <optional>
 #include <string>
 
 namespace rimu::engine {
@@ -40,6 +42,9 @@ struct AlignmentPolynomials {
     Poly4 yawSetYaw, yawSetRoll, yawSetPitch;        ///< pol_yaw, pol_roll, pol_pitch
     Poly4 pitchSetYaw, pitchSetRoll, pitchSetPitch;  ///< pitch_pol_yaw, pitch_pol_roll, pitch_pol_pitch
     std::string source;
+    /// Constant rotation q_off (unit, w x y z) of the IMU body frame in the jig's top-plate frame, from
+    /// `rimu align --offset`: the evaluation removes it from every estimate (q ⊗ q_off⁻¹). Unset: none.
+    std::optional<core::Quaternion<double>> constantOffset;
 };
 
 /// @brief Per-axis gyroscope bias and gain: ω_cal = gain ⊙ (ω − bias).

@@ -39,7 +39,7 @@ struct LabRunConfig {
     /// After the jig's 'E', how long to wait for the RIMU's remaining samples, ms. Default 3000
     int drainTimeoutMs = 3000;
     std::map<std::string, std::string> meta;  ///< more meta values (calibrations, parameters, ...)
-    std::vector<std::string> notes;            ///< operator notes for the session
+    std::vector<std::string> notes;           ///< operator notes for the session
 };
 
 /// @brief How a lab run ended.

@@ -4,6 +4,10 @@
 #include "engine/Errors.hpp"
 #include "engine/calib/Statistics.hpp"
 
+#include "rimu/core/math/AngleMath.hpp"
+#include "rimu/core/math/Euler.hpp"
+#include "rimu/core/math/QuaternionAverage.hpp"
+
 #include <QCoreApplication>
 #include <QJsonArray>
 #include <QString>
@@ -289,6 +293,287 @@ AlignmentPolynomials toAlignmentPolynomials(const AlignmentSetFit& yawSet, const
     p.pitchSetPitch = pitchSet.fits[2].poly;
     p.source = "fit";
     return p;
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// Constant offset
+
+namespace {
+
+Vec3 toDeg(const Vec3& rad) { return rad * (180.0 / kPi); }
+
+QJsonObject axesJson(const Vec3& v) {
+    QJsonObject o;
+    o[QStringLiteral("yaw")] = number(v.x);
+    o[QStringLiteral("roll")] = number(v.y);
+    o[QStringLiteral("pitch")] = number(v.z);
+    return o;
+}
+
+/// Markley average of the window's finite samples.
+Quat windowAverage(const std::vector<Quat>& q, const pipeline::SampleWindow& w, uint32_t& count) {
+    core::QuaternionAverager<double> avg;
+    for (size_t k = w.first; k <= w.last && k < q.size(); ++k) {
+        if (q[k].allFinite() && q[k].squaredNorm() > 0.0) {
+            avg.add(q[k].normalized());
+        }
+    }
+    count = avg.count();
+    return avg.mean();
+}
+
+/// RMS per axis of the wrapped 'ZXY' errors and RMS of the rotation angle between `estimate` and the jig.
+void residual(const std::vector<Quat>& estimate, const std::vector<Vec3>& jigEuler,
+              const std::vector<pipeline::SampleWindow>& windows, Vec3& axesDeg, double& angleDeg) {
+    Vec3 sum{0.0, 0.0, 0.0};
+    double angles = 0.0;
+    size_t n = 0;
+    for (const pipeline::SampleWindow& w : windows) {
+        for (size_t k = w.first; k <= w.last; ++k) {
+            if (!estimate[k].allFinite()) {
+                continue;
+            }
+            const Quat e = estimate[k].normalized();
+            const Vec3 euler = core::quatToEuler(e, core::EulerSequence::Zxy);
+            const Quat jig = core::eulerToQuat(jigEuler[k], core::EulerSequence::Zxy);
+            for (uint8_t a = 0; a < 3; ++a) {
+                const double d = core::angleDifference(jigEuler[k][a], euler[a]);
+                sum[a] += d * d;
+            }
+            const double angle = (jig.conjugate() * e).angle();
+            angles += angle * angle;
+            ++n;
+        }
+    }
+    const double count = static_cast<double>(std::max<size_t>(n, 1));
+    axesDeg = toDeg(Vec3{std::sqrt(sum.x / count), std::sqrt(sum.y / count), std::sqrt(sum.z / count)});
+    angleDeg = std::sqrt(angles / count) * 180.0 / kPi;
+}
+
+}  // namespace
+
+std::vector<pipeline::SampleWindow> jigRestWindows(const std::vector<Vec3>& jigEuler, double rateHz, double trimSeconds,
+                                                   double minSeconds) {
+    std::vector<pipeline::SampleWindow> out;
+    const auto trim = static_cast<size_t>(std::max(0.0, std::ceil(trimSeconds * rateHz)));
+    const auto minimum = static_cast<size_t>(std::max(1.0, std::ceil(minSeconds * rateHz)));
+    size_t start = 0;
+    for (size_t k = 1; k <= jigEuler.size(); ++k) {
+        const bool still = k < jigEuler.size() && jigEuler[k].x == jigEuler[k - 1].x &&
+                           jigEuler[k].y == jigEuler[k - 1].y && jigEuler[k].z == jigEuler[k - 1].z;
+        if (still) {
+            continue;
+        }
+        // a rest is [start, k − 1]
+        const size_t length = k - start;
+        if (length >= 2 * trim + minimum) {
+            out.push_back(pipeline::SampleWindow{start + trim, k - 1 - trim});
+        }
+        start = k;
+    }
+    return out;
+}
+
+ConstantOffsetFit estimateConstantOffset(const std::vector<Quat>& relative, const std::vector<Vec3>& jigEuler,
+                                         const std::vector<pipeline::SampleWindow>& windows,
+                                         const OffsetOptions& options) {
+    if (relative.size() != jigEuler.size()) {
+        throw InputError(tr("constant offset: %1 estimates for %2 jig samples")
+                             .arg(relative.size())
+                             .arg(jigEuler.size())
+                             .toStdString());
+    }
+    // Per window: the average estimate r_i and the jig pose j_i (constant within a window). Each pose counts once,
+    // however long the jig rested there.
+    std::vector<Quat> r;
+    std::vector<Quat> j;
+    ConstantOffsetFit fit;
+    for (const pipeline::SampleWindow& w : windows) {
+        if (w.last >= relative.size() || w.first > w.last) {
+            throw InputError(tr("constant offset: window %1–%2 outside the %3 samples")
+                                 .arg(w.first + 1)
+                                 .arg(w.last + 1)
+                                 .arg(relative.size())
+                                 .toStdString());
+        }
+        uint32_t count = 0;
+        const Quat avg = windowAverage(relative, w, count);
+        if (count == 0) {
+            continue;
+        }
+        r.push_back(avg);
+        j.push_back(core::eulerToQuat(jigEuler[w.first], core::EulerSequence::Zxy));
+        OffsetWindow ow;
+        ow.samples = w;
+        ow.jigYawDeg = jigEuler[w.first].x * 180.0 / kPi;
+        ow.jigPitchDeg = jigEuler[w.first].z * 180.0 / kPi;
+        fit.windows.push_back(ow);
+        fit.yawTurned = fit.yawTurned || std::fabs(jigEuler[w.first].x) > 1e-9;
+        fit.pitchTurned = fit.pitchTurned || std::fabs(jigEuler[w.first].z) > 1e-9;
+    }
+    if (r.empty()) {
+        throw InputError(tr("constant offset: no static window with a finite estimate").toStdString());
+    }
+    // The fixed point q_off = avg_i(j_i⁻¹ ⊗ q_off ⊗ r_i): the window averages suffice, because a Markley average
+    // commutes with multiplying every sample by the same unit quaternion on either side.
+    Quat m = Quat::identity();
+    for (fit.iterations = 1; fit.iterations <= options.maxIterations; ++fit.iterations) {
+        core::QuaternionAverager<double> avg;
+        for (size_t i = 0; i < r.size(); ++i) {
+            avg.add(j[i].conjugate() * m * r[i]);
+        }
+        const Quat next = avg.mean();
+        const double change = (m.conjugate() * next).angle();
+        m = next;
+        if (change < options.toleranceRad) {
+            fit.converged = true;
+            break;
+        }
+    }
+    fit.iterations = std::min(fit.iterations, options.maxIterations);
+    fit.offset = m;
+    fit.eulerDeg = toDeg(core::quatToEuler(m, core::EulerSequence::Zxy));
+    fit.angleDeg = m.angle() * 180.0 / kPi;
+    std::vector<Vec3> deviation;
+    for (size_t i = 0; i < r.size(); ++i) {
+        fit.windows[i].offset = j[i].conjugate() * m * r[i];
+        deviation.push_back(toDeg(core::quatToEuler(m.conjugate() * fit.windows[i].offset, core::EulerSequence::Zxy)));
+    }
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    fit.spreadDeg = Vec3{nan, nan, nan};
+    if (deviation.size() > 1) {
+        Vec3 mean{0.0, 0.0, 0.0};
+        for (const Vec3& d : deviation) {
+            mean += d;
+        }
+        mean = mean / static_cast<double>(deviation.size());
+        Vec3 ss{0.0, 0.0, 0.0};
+        for (const Vec3& d : deviation) {
+            for (uint8_t a = 0; a < 3; ++a) {
+                ss[a] += (d[a] - mean[a]) * (d[a] - mean[a]);
+            }
+        }
+        const double dof = static_cast<double>(deviation.size() - 1);
+        fit.spreadDeg = Vec3{std::sqrt(ss.x / dof), std::sqrt(ss.y / dof), std::sqrt(ss.z / dof)};
+    }
+    // The residuals as the pipeline scores: the estimate itself, then the top plate's q_off ⊗ (q0* ⊗ q) ⊗ q_off⁻¹.
+    std::vector<Quat> corrected(relative.size());
+    for (size_t k = 0; k < relative.size(); ++k) {
+        corrected[k] = m * relative[k] * m.conjugate();
+    }
+    residual(relative, jigEuler, windows, fit.residualBeforeDeg, fit.residualBeforeAngleDeg);
+    residual(corrected, jigEuler, windows, fit.residualAfterDeg, fit.residualAfterAngleDeg);
+    return fit;
+}
+
+ConstantOffsetFit fitConstantOffset(const Recording& recording, const JigEvaluation& evaluation,
+                                    const OffsetOptions& options) {
+    const QString file = QString::fromStdString(recording.path);
+    const std::vector<std::string>& names = JigEvaluation::filterNames();
+    if (std::find(names.begin(), names.end(), options.filter) == names.end()) {
+        throw InputError(tr("%1: unknown filter '%2'").arg(file, QString::fromStdString(options.filter)).toStdString());
+    }
+    const std::vector<Quat> q = evaluation.runFilter(options.filter, evaluation.defaultParameters(options.filter));
+    const FilterEvaluation scored = evaluation.score(q, options.filter == "bno");
+    const size_t n = evaluation.size();
+    if (n > 1 && static_cast<size_t>(std::abs(scored.lag)) + 1 >= n) {
+        throw InputError(tr("%1: the lag of '%2' degenerated to %3 samples (the jig yaw never moves, so the "
+                            "dissertation profile's xcorr fails); use the default profile")
+                             .arg(file, QString::fromStdString(options.filter))
+                             .arg(scored.lag)
+                             .toStdString());
+    }
+    // The estimate as the pipeline scores it, before the Euler angles: q0* ⊗ q, shifted by the applied lag.
+    const pipeline::SampleWindow rest = evaluation.restWindow();
+    const Quat q0 = pipeline::restAverage(q, rest.first, rest.last);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    std::vector<Quat> relative(n, Quat{nan, nan, nan, nan});
+    const int lag = scored.lagApplied ? scored.lag : 0;
+    for (size_t k = 0; k < n; ++k) {
+        const auto src = static_cast<std::ptrdiff_t>(k) + lag;
+        if (src >= 0 && src < static_cast<std::ptrdiff_t>(n) && q[static_cast<size_t>(src)].allFinite()) {
+            relative[k] = q0.conjugate() * q[static_cast<size_t>(src)];
+        }
+    }
+    const double rate = recording.rateHz > 0.0 ? recording.rateHz : 100.0;
+    std::vector<pipeline::SampleWindow> windows;
+    for (const pipeline::SampleWindow& w :
+         jigRestWindows(evaluation.jigEuler(), rate, options.trimSeconds, options.minSeconds)) {
+        if (w.last < rest.first || w.first > rest.last) {  // the q0 window shows q_off by construction
+            windows.push_back(w);
+        }
+    }
+    if (windows.empty()) {
+        throw InputError(tr("%1: no static window besides the initial rest (the jig must rest at least %2 s after "
+                            "a move)")
+                             .arg(file)
+                             .arg(2.0 * options.trimSeconds + options.minSeconds)
+                             .toStdString());
+    }
+    ConstantOffsetFit fit;
+    try {
+        fit = estimateConstantOffset(relative, evaluation.jigEuler(), windows, options);
+    } catch (const InputError& e) {
+        throw InputError(QStringLiteral("%1: %2").arg(file, QString::fromUtf8(e.what())).toStdString());
+    }
+    fit.filter = options.filter;
+    fit.profile = profileName(evaluation.options().profile);
+    fit.lag = scored.lag;
+    fit.lagApplied = scored.lagApplied;
+    fit.notes = evaluation.notes();
+    fit.notes.insert(fit.notes.end(), evaluation.fixes().begin(), evaluation.fixes().end());
+    return fit;
+}
+
+QJsonObject constantOffsetToJson(const ConstantOffsetFit& fit, const std::string& file) {
+    QJsonObject o;
+    const Quat& m = fit.offset;
+    o[QStringLiteral("quaternion")] = QJsonArray{number(m.w), number(m.x), number(m.y), number(m.z)};
+    o[QStringLiteral("euler_zxy_deg")] = axesJson(fit.eulerDeg);
+    o[QStringLiteral("angle_deg")] = number(fit.angleDeg);
+    o[QStringLiteral("spread_deg")] = axesJson(fit.spreadDeg);
+    QJsonObject before = axesJson(fit.residualBeforeDeg);
+    before[QStringLiteral("angle")] = number(fit.residualBeforeAngleDeg);
+    QJsonObject after = axesJson(fit.residualAfterDeg);
+    after[QStringLiteral("angle")] = number(fit.residualAfterAngleDeg);
+    o[QStringLiteral("residual_before_deg")] = before;
+    o[QStringLiteral("residual_after_deg")] = after;
+    QJsonArray windows;
+    for (const OffsetWindow& w : fit.windows) {
+        QJsonObject j;
+        j[QStringLiteral("first_sample")] = static_cast<qint64>(w.samples.first + 1);
+        j[QStringLiteral("last_sample")] = static_cast<qint64>(w.samples.last + 1);
+        j[QStringLiteral("jig_yaw_deg")] = number(w.jigYawDeg);
+        j[QStringLiteral("jig_pitch_deg")] = number(w.jigPitchDeg);
+        j[QStringLiteral("offset_euler_zxy_deg")] =
+            axesJson(toDeg(core::quatToEuler(w.offset, core::EulerSequence::Zxy)));
+        windows.append(j);
+    }
+    o[QStringLiteral("windows")] = windows;
+    o[QStringLiteral("file")] = QString::fromStdString(file);
+    o[QStringLiteral("filter")] = QString::fromStdString(fit.filter);
+    o[QStringLiteral("profile")] = QString::fromStdString(fit.profile);
+    o[QStringLiteral("lag")] = fit.lag;
+    o[QStringLiteral("lag_applied")] = fit.lagApplied;
+    o[QStringLiteral("iterations")] = fit.iterations;
+    o[QStringLiteral("converged")] = fit.converged;
+    QJsonObject turned;
+    turned[QStringLiteral("yaw")] = fit.yawTurned;
+    turned[QStringLiteral("pitch")] = fit.pitchTurned;
+    o[QStringLiteral("jig_axes_turned")] = turned;
+    QJsonArray notes;
+    for (const std::string& n : fit.notes) {
+        notes.append(QString::fromStdString(n));
+    }
+    o[QStringLiteral("notes")] = notes;
+    o[QStringLiteral("convention")] =
+        tr("q_off (w, x, y, z) is the IMU body frame in the jig's top-plate frame: at rest q_jig⁻¹ ⊗ q_imu = q_off. "
+           "rimu bench --alignment FILE removes it from every estimate (q ⊗ q_off⁻¹) before the initial orientation. "
+           "spread: σ over the static windows; residual: RMS error against the jig over their samples. A rotation "
+           "about a jig axis that never turned is not observable and stays zero.");
+    QJsonObject json;
+    json[QStringLiteral("offset")] = o;
+    return json;
 }
 
 }  // namespace rimu::engine

@@ -101,4 +101,86 @@ QJsonObject alignmentToJson(const AlignmentSetFit& yawSet, const AlignmentSetFit
 /// @brief Names of the polynomials, [set][axis]: set 0 yaw, 1 pitch; axis 0 yaw, 1 roll, 2 pitch.
 extern const char* const kAlignmentPolynomialNames[2][3];
 
+// ---------------------------------------------------------------------------------------------------------------
+// Constant offset (product.md capability 7): the fixed rotation between the IMU body frame and the jig's top plate.
+//
+// Model: the estimate q (body → the filter's earth frame) is q = E ⊗ q_jig ⊗ q_off, with E the jig's home frame in
+// the earth frame and q_off the IMU body in the top-plate frame. The pipeline removes q0 = E ⊗ q_off (the jig is at
+// home during the q0 window), so the IMU orientation in the jig frame is q_J = q_off ⊗ q0* ⊗ q, and at rest
+// q_jig⁻¹ ⊗ q_J = q_off. As q_J itself depends on q_off, q_off is the fixed point of
+//   q_off ← Markley average over the static windows of q_jig⁻¹ ⊗ q_off ⊗ (q0* ⊗ q),
+// iterated from the identity. A rotation about an axis the jig never turned about is not observable (it commutes
+// with every q_jig); the iteration leaves it at zero. Removing the offset turns the estimate into the top plate's:
+// q ⊗ q_off⁻¹, which is what `JigEvaluation` applies when an alignment file carries an offset.
+
+/// @brief Settings of `fitConstantOffset`.
+struct OffsetOptions {
+    std::string filter = "bno";   ///< estimator whose output is compared with the jig. Default the BNO055's own
+    double trimSeconds = 0.5;     ///< left out at both ends of each rest (settling, lag uncertainty), s. Default 0.5
+    double minSeconds = 0.5;      ///< shortest window kept after trimming, s. Default 0.5
+    int maxIterations = 100000;   ///< of the fixed point (each one averages one quaternion per window)
+    double toleranceRad = 1e-13;  ///< the iteration stops when q_off changes by less, rad
+};
+
+/// @brief One static window and the offset it shows.
+struct OffsetWindow {
+    pipeline::SampleWindow samples;  ///< IMU samples, 0-based, inclusive
+    double jigYawDeg = 0.0;          ///< jig 'ZXY' yaw during the window, °
+    double jigPitchDeg = 0.0;        ///< jig 'ZXY' pitch, °
+    Quat offset;                     ///< q_jig⁻¹ ⊗ q_off ⊗ (window average of q0* ⊗ q), with the final q_off
+};
+
+/// @brief The constant offset of a jig run.
+struct ConstantOffsetFit {
+    Quat offset;                      ///< q_off (w ≥ 0): IMU body frame in the top-plate frame, q_J = q_jig ⊗ q_off
+    Vec3 eulerDeg{0, 0, 0};           ///< q_off as 'ZXY' angles (yaw, roll, pitch), °
+    double angleDeg = 0.0;            ///< rotation angle of q_off, °
+    Vec3 spreadDeg{0, 0, 0};          ///< σ (N − 1) over the windows of their offsets relative to q_off, 'ZXY', °
+    Vec3 residualBeforeDeg{0, 0, 0};  ///< RMS 'ZXY' error against the jig over the window samples, as scored, °
+    Vec3 residualAfterDeg{0, 0, 0};   ///< the same with the offset removed, °
+    double residualBeforeAngleDeg = 0.0;          ///< RMS rotation angle between estimate and jig before, °
+    double residualAfterAngleDeg = 0.0;           ///< after, °
+    std::vector<OffsetWindow> windows;            ///< the static windows used
+    int iterations = 0;                           ///< fixed-point iterations made
+    bool converged = false;                       ///< the change fell below the tolerance
+    bool yawTurned = false, pitchTurned = false;  ///< whether the windows span the jig's yaw and pitch axes
+    std::string filter;                           ///< estimator used
+    std::string profile;                          ///< evaluation profile
+    int lag = 0;                                  ///< the estimator's lag, samples
+    bool lagApplied = false;                      ///< whether the estimate was shifted by it
+    std::vector<std::string> notes;               ///< the evaluation's notes and fixes
+};
+
+/// @brief The jig's rests on the IMU time axis: runs of samples whose jig angles do not change (the nearest
+/// reference sample holds still), trimmed by `trimSeconds` at both ends and kept when at least `minSeconds` remain.
+/// @param jigEuler jig 'ZXY' angles per IMU sample, rad
+/// @param rateHz IMU sample rate
+std::vector<pipeline::SampleWindow> jigRestWindows(const std::vector<Vec3>& jigEuler, double rateHz, double trimSeconds,
+                                                   double minSeconds);
+
+/// @brief The fixed point above on given data (the pure part of `fitConstantOffset`).
+/// @param relative the estimate after q0 removal (q0* ⊗ q) and the lag shift, per IMU sample (NaN: none)
+/// @param jigEuler jig 'ZXY' angles per IMU sample, rad
+/// @param windows static windows (the q0 window excluded: it shows q_off by construction)
+/// @param options iteration settings
+/// @throws InputError when no window has a finite estimate or the sizes differ
+ConstantOffsetFit estimateConstantOffset(const std::vector<Quat>& relative, const std::vector<Vec3>& jigEuler,
+                                         const std::vector<pipeline::SampleWindow>& windows,
+                                         const OffsetOptions& options);
+
+/// @brief Estimates the constant offset of a prepared jig run with one estimator: its output, q0 removal over the
+/// evaluation's rest window, the evaluation's lag, the static windows of `jigRestWindows` except the q0 window.
+/// @param recording the run (its path for messages)
+/// @param evaluation `recording` prepared for evaluation (without an offset of its own)
+/// @throws InputError for an unknown filter, a run without static windows besides the q0 window, or a lag that
+///         degenerated to ±(N − 1)
+ConstantOffsetFit fitConstantOffset(const Recording& recording, const JigEvaluation& evaluation,
+                                    const OffsetOptions& options);
+
+/// @brief The JSON of `rimu align --offset`: {"offset": {"quaternion": [w, x, y, z], "euler_zxy_deg", "angle_deg",
+/// "spread_deg", "residual_before_deg", "residual_after_deg", "windows", "file", "filter", "profile", "lag",
+/// "lag_applied", "iterations", "converged", "jig_axes_turned", "notes", "convention"}}; `loadAlignmentPolynomials`
+/// reads it (the offset alone, or next to polynomials), so it can be given to `rimu bench --alignment`.
+QJsonObject constantOffsetToJson(const ConstantOffsetFit& fit, const std::string& file);
+
 }  // namespace rimu::engine

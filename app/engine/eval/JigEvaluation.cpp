@@ -528,7 +528,22 @@ void JigEvaluation::prepareJig(const Recording& rec) {
     if (!alignPath.empty()) {
         m_alignment = loadAlignmentPolynomials(alignPath);
         m_hasAlignment = true;
-        m_notes.push_back(tr("alignment polynomials: %1").arg(q(alignPath)).toStdString());
+        const Poly4* sets[] = {&m_alignment.yawSetYaw,   &m_alignment.yawSetRoll,   &m_alignment.yawSetPitch,
+                               &m_alignment.pitchSetYaw, &m_alignment.pitchSetRoll, &m_alignment.pitchSetPitch};
+        const bool offsetOnly =
+            m_alignment.constantOffset && std::all_of(std::begin(sets), std::end(sets), [](const Poly4* p) {
+                return std::all_of(p->p.begin(), p->p.end(), [](double c) { return c == 0.0; });
+            });
+        if (!offsetOnly) {
+            m_notes.push_back(tr("alignment polynomials: %1").arg(q(alignPath)).toStdString());
+        }
+        if (m_alignment.constantOffset) {
+            m_offsetInverse = m_alignment.constantOffset->conjugate();
+            m_notes.push_back(tr("constant IMU-to-jig offset of %1 (%2°) removed from every estimate")
+                                  .arg(q(alignPath))
+                                  .arg(m_alignment.constantOffset->angle() * 180.0 / kPi, 0, 'f', 3)
+                                  .toStdString());
+        }
     } else if (!m_fix.alignmentFromFileOnly) {
         m_alignment = dissertationAlignmentPolynomials();
         m_hasAlignment = true;
@@ -694,8 +709,17 @@ FilterEvaluation JigEvaluation::score(const std::vector<Quat>& qs, bool isBno, b
     if (qs.size() != n) {
         fail(tr("an orientation series of %1 samples for a recording of %2").arg(qs.size()).arg(n).toStdString());
     }
-    const Quat q0 = pipeline::restAverage(qs, m_rest.first, m_rest.last);
-    std::vector<Vec3> e = pipeline::relativeEuler(qs, q0, isBno);
+    // A constant offset turns the IMU's orientation into the top plate's: q ⊗ q_off⁻¹ (calib/Alignment.hpp).
+    std::vector<Quat> plate;
+    if (m_offsetInverse) {
+        plate.reserve(n);
+        for (const Quat& x : qs) {
+            plate.push_back(x * *m_offsetInverse);
+        }
+    }
+    const std::vector<Quat>& est = m_offsetInverse ? plate : qs;
+    const Quat q0 = pipeline::restAverage(est, m_rest.first, m_rest.last);
+    std::vector<Vec3> e = pipeline::relativeEuler(est, q0, isBno);
     if (m_hasAlignment) {
         pipeline::applyAlignment(e, m_jigEuler, m_alignment);
     }

@@ -203,6 +203,7 @@ private:
     std::optional<pipeline::CircularLagEstimator> m_circularLag;   ///< the default profile's lag search
     AlignmentPolynomials m_alignment;
     bool m_hasAlignment = false;
+    std::optional<Quat> m_offsetInverse;  ///< q_off⁻¹ of the alignment file's constant offset, if any
     std::vector<std::string> m_fixes, m_notes;
 };
 

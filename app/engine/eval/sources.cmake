@@ -6,4 +6,6 @@ target_sources(rimu_engine PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/JigPipeline.hpp
   ${CMAKE_CURRENT_LIST_DIR}/JigPipeline.cpp
   ${CMAKE_CURRENT_LIST_DIR}/JigEvaluation.hpp
-  ${CMAKE_CURRENT_LIST_DIR}/JigEvaluation.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/JigEvaluation.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/StaticAnalyses.hpp
+  ${CMAKE_CURRENT_LIST_DIR}/StaticAnalyses.cpp)

@@ -118,8 +118,11 @@ Recording importBroadMat(const std::string& path) {
                  .arg(q(path), q(fs->shape())));
     }
     const double rate = fs->data[0];
-    if (!std::isfinite(rate) || !(rate > 0.0)) {
-        fail(QCoreApplication::translate("rimu", "%1: variable sampling_rate must be a positive rate in Hz, it is %2")
+    // Beyond these bounds the sample times k/rate overflow or lose all resolution: not an IMU's rate.
+    if (!std::isfinite(rate) || !(rate >= 1e-3) || !(rate <= 1e6)) {
+        fail(QCoreApplication::translate("rimu",
+                                         "%1: variable sampling_rate must be a positive rate in Hz (0.001 to 1e6), "
+                                         "it is %2")
                  .arg(q(path))
                  .arg(rate));
     }

@@ -27,7 +27,9 @@ Recording importBroadMat(const std::string& path);
 /// (cal_LIS_cal_mat.csv).
 MagCalibration loadMagCalibration(const std::string& path);
 
-/// @brief The alignment polynomials (alignment_polynomials.csv as in the shared datasets, or our JSON export).
+/// @brief The alignment polynomials (alignment_polynomials.csv as in the shared datasets, or our JSON export) and/or
+/// the constant offset of `rimu align --offset` (JSON {"offset": {"quaternion": [w, x, y, z]}}; with the offset
+/// alone the polynomials are zero).
 AlignmentPolynomials loadAlignmentPolynomials(const std::string& path);
 
 }  // namespace rimu::engine

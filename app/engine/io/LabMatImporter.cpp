@@ -4,6 +4,7 @@
 // maintains this importer, the io owner the other formats.
 #include "engine/Errors.hpp"
 #include "engine/io/Import.hpp"
+#include "engine/io/MatVariables.hpp"
 
 #include "rimu/core/motion/JigCommand.hpp"
 
@@ -64,64 +65,23 @@ void convert(const void* src, size_t n, std::vector<double>& out) {
     }
 }
 
-/// A MATLAB v5 file is a 128-byte header and a sequence of top-level elements, each an 8-byte tag (type, byte count)
-/// and its data. libmatio stops listing variables at a damaged element without saying so, so a truncated file would
-/// look like a shorter workspace: walk the tags first and name the problem. (v7.3 files are HDF5; the HDF5 library
-/// reports their damage.)
-void checkV5Structure(const std::string& path) {
-    QFile file(q(path));
-    if (!file.open(QIODevice::ReadOnly)) {
-        return;  // Mat_Open reports it
-    }
-    const QByteArray header = file.read(128);
-    if (header.size() < 128 || !header.startsWith("MATLAB 5.0")) {
-        return;
-    }
-    const auto version =
-        static_cast<uint16_t>(static_cast<uint8_t>(header[124]) | (static_cast<uint8_t>(header[125]) << 8));
-    const bool swapped = header[126] == 'M' && header[127] == 'I';  // written on a machine of the other byte order
-    if (version != 0x0100 && version != 0x0001) {
-        return;  // v7.3 (0x0200): HDF5
-    }
-    const qint64 size = file.size();
-    qint64 pos = 128;
-    int element = 0;
-    auto u32 = [&](const char* b) {
-        const auto* u = reinterpret_cast<const unsigned char*>(b);
-        return swapped ? (uint32_t{u[0]} << 24) | (uint32_t{u[1]} << 16) | (uint32_t{u[2]} << 8) | uint32_t{u[3]}
-                       : uint32_t{u[0]} | (uint32_t{u[1]} << 8) | (uint32_t{u[2]} << 16) | (uint32_t{u[3]} << 24);
-    };
-    while (pos < size) {
-        ++element;
-        if (!file.seek(pos)) {
-            break;
-        }
-        const QByteArray tag = file.read(8);
-        if (tag.size() < 8) {
-            fail(tr("%1: the file is truncated (element %2 has an incomplete header at byte %3 of %4)")
-                     .arg(q(path))
-                     .arg(element)
-                     .arg(pos)
-                     .arg(size));
-        }
-        const uint32_t type = u32(tag.constData());
-        if ((type >> 16) != 0) {
-            pos += 8;  // small data element: type and size share the first word, data in the second
-            continue;
-        }
-        const qint64 bytes = u32(tag.constData() + 4);
-        qint64 next = pos + 8 + bytes;
-        if (type != 15) {  // every element but miCOMPRESSED is padded to 8 bytes
-            next += (8 - bytes % 8) % 8;
-        }
-        if (pos + 8 + bytes > size) {
-            fail(tr("%1: the file is truncated (element %2 needs %3 bytes, %4 are left)")
-                     .arg(q(path))
-                     .arg(element)
-                     .arg(bytes)
-                     .arg(size - pos - 8));
-        }
-        pos = next;
+/// A MATLAB v5 file is a 128-byte header and a sequence of top-level elements. libmatio stops listing variables at a
+/// damaged element without saying so (a truncated file would look like a shorter workspace), imports damaged
+/// compressed data, and allocates whatever a damaged size field declares: the io area's structural check walks the
+/// elements first and names the problem. v7.3 files are HDF5; the HDF5 library reports their damage.
+std::map<std::string, uint64_t> checkV5Structure(const std::string& path) {
+    switch (detail::matHeaderVersion(path)) {
+        case 0x0100:
+            return detail::checkV5File(path);
+        case 0x0200:
+            return {};  // v7.3: HDF5
+        default:
+            // libmatio would try anything else as a header-less v4 file (an empty or missing file included)
+            if (!QFileInfo::exists(q(path))) {
+                fail(tr("%1: cannot be read as a MATLAB .mat file (missing, unreadable or not a MAT-file)")
+                         .arg(q(path)));
+            }
+            fail(tr("%1: not a MATLAB v5 or v7.3 file").arg(q(path)));
     }
 }
 
@@ -130,7 +90,7 @@ void checkV5Structure(const std::string& path) {
 class MatFile {
 public:
     explicit MatFile(const std::string& path) : m_path(path) {
-        checkV5Structure(path);
+        m_payloads = checkV5Structure(path);
         m_mat = Mat_Open(path.c_str(), MAT_ACC_RDONLY);
         if (m_mat == nullptr) {
             fail(tr("%1: cannot be read as a MATLAB .mat file (missing, unreadable or not a MAT-file)").arg(q(path)));
@@ -177,6 +137,7 @@ public:
                      .arg(q(m_path), q(name))
                      .arg(info.dims.size()));
         }
+        requirePlausibleSize(name, info, static_cast<uint64_t>(Mat_SizeOfClass(info.cls)) * (info.complex ? 2 : 1));
         std::unique_ptr<matvar_t, void (*)(matvar_t*)> v(Mat_VarRead(m_mat, name.c_str()), &Mat_VarFree);
         if (!v || v->rank != 2) {
             fail(tr("%1: variable '%2' cannot be read (the file is truncated or corrupt)").arg(q(m_path), q(name)));
@@ -235,6 +196,7 @@ public:
         if (it == m_vars.end() || it->second.cls != MAT_C_CHAR || it->second.dims.size() != 2) {
             return std::nullopt;
         }
+        requirePlausibleSize(name, it->second, 2);
         std::unique_ptr<matvar_t, void (*)(matvar_t*)> v(Mat_VarRead(m_mat, name.c_str()), &Mat_VarFree);
         if (!v || v->data == nullptr || v->rank != 2) {
             return std::nullopt;
@@ -269,6 +231,28 @@ public:
     }
 
 private:
+    /// Refuses a variable whose dimensions declare more memory than its stored bytes can hold, before libmatio
+    /// allocates it (a damaged size field would otherwise ask for gigabytes).
+    void requirePlausibleSize(const std::string& name, const VarInfo& info, uint64_t bytesPerElement) const {
+        const auto payload = m_payloads.find(name);
+        if (payload == m_payloads.end()) {
+            return;
+        }
+        uint64_t n = 1;
+        for (size_t d : info.dims) {
+            n = d != 0 && n > std::numeric_limits<uint64_t>::max() / d ? std::numeric_limits<uint64_t>::max() : n * d;
+        }
+        const uint64_t need = bytesPerElement != 0 && n > std::numeric_limits<uint64_t>::max() / bytesPerElement
+                                  ? std::numeric_limits<uint64_t>::max()
+                                  : n * bytesPerElement;
+        if (!detail::plausibleMemory(need, payload->second)) {
+            fail(tr("%1: variable '%2' declares %3 elements but stores only %4 bytes (the file is corrupt)")
+                     .arg(q(m_path), q(name))
+                     .arg(n)
+                     .arg(payload->second));
+        }
+    }
+
     static bool isNumericClass(matio_classes c) {
         switch (c) {
             case MAT_C_DOUBLE:
@@ -309,6 +293,7 @@ private:
     std::string m_path;
     mat_t* m_mat = nullptr;
     std::map<std::string, VarInfo> m_vars;
+    std::map<std::string, uint64_t> m_payloads;  ///< v5: stored bytes of each variable
 };
 
 // ---------------------------------------------------------------------------------------------------------------
@@ -676,6 +661,49 @@ std::optional<JigData> readJig(const MatFile& f) {
     return jig;
 }
 
+bool allZero(const Array& a) {
+    return std::all_of(a.data.begin(), a.data.end(), [](double v) { return v == 0.0; });
+}
+
+/// LSM6DS33 temperature of action 0xAA (aquireIMU_BNO_4_temp.m): the raw counts `temperature` (1×N) and/or the
+/// script's `temperature_C = temperature.*0.0625 + 25` (reference-hardware.md §2.3), in °C. Empty when the file has
+/// neither. Throws naming the variable for a non-vector, a non-finite value, a wrong length or a scaled variable
+/// that is not the scaling of the raw one.
+std::vector<double> readTemperature(const MatFile& f, size_t n, const std::string& nFrom, bool& rawZeroLast) {
+    const std::optional<std::vector<double>> raw = readVector(f, "temperature");
+    const std::optional<std::vector<double>> scaled = readVector(f, "temperature_C");
+    if (raw && raw->size() != n) {
+        lengthMismatch(f, "temperature", raw->size(), nFrom, n);
+    }
+    if (scaled && scaled->size() != n) {
+        lengthMismatch(f, "temperature_C", scaled->size(), nFrom, n);
+    }
+    std::vector<double> out;
+    if (raw) {
+        out.resize(n);
+        for (size_t k = 0; k < n; ++k) {
+            out[k] = (*raw)[k] * 0.0625 + 25.0;  // 16 LSB/°C, 0 at 25 °C; as the script computes it
+        }
+        if (scaled) {
+            for (size_t k = 0; k < n; ++k) {
+                if (!closeTo(out[k], (*scaled)[k])) {
+                    fail(tr("%1: variable 'temperature_C' does not match 'temperature'·0.0625 + 25 (sample %2: %3 "
+                            "stored, %4 from the raw counts)")
+                             .arg(q(f.path()))
+                             .arg(k + 1)
+                             .arg((*scaled)[k], 0, 'g', 17)
+                             .arg(out[k], 0, 'g', 17));
+                }
+            }
+        }
+        rawZeroLast = n > 0 && (*raw)[n - 1] == 0.0;
+    } else if (scaled) {
+        out = *scaled;
+        rawZeroLast = n > 0 && out[n - 1] == 25.0;  // raw 0
+    }
+    return out;
+}
+
 }  // namespace
 
 Recording importLabMat(const std::string& path) {
@@ -721,6 +749,22 @@ Recording importLabMat(const std::string& path) {
         rec.metadata["action"] =
             "0x" + QStringLiteral("%1").arg(action, 2, 16, QLatin1Char('0')).toUpper().toStdString();
     }
+    // Action 0xAA (aquireIMU_BNO_4_temp.m) sends 40-byte packets without the BNO055 magnetometer: the script still
+    // preallocates `mag_bno = zeros(3, n)` and never fills it, so all-zero BNO mag data is no stream at all. (An
+    // earlier revision of the script read a 46-byte packet with the BNO mag; such data is kept.)
+    const bool temperatureLayout = action == 0xAA || f.has("temperature") || f.has("temperature_C");
+    if (temperatureLayout) {
+        const auto r = raw.find(Sensor::BnoMag);
+        const auto c = scaled.find(Sensor::BnoMag);
+        const bool rawZero = r == raw.end() || allZero(r->second);
+        const bool scaledZero = c == scaled.end() || allZero(c->second);
+        if ((r != raw.end() || c != scaled.end()) && rawZero && scaledZero) {
+            raw.erase(Sensor::BnoMag);
+            scaled.erase(Sensor::BnoMag);
+            rec.metadata["bno055.mag"] =
+                "not recorded (action 0xAA packets carry no BNO055 magnetometer; 'mag_bno' holds only zeros)";
+        }
+    }
     bool needsQuat = false;
     const std::vector<Sensor> required = streamsOfAction(action, needsQuat);
     for (Sensor s : required) {
@@ -755,6 +799,12 @@ Recording importLabMat(const std::string& path) {
 
     // Time: t_imu in jig runs, `t` in aquireIMU_BNO_4 runs (where `t` is not the 360 Hz jig reference).
     const double fs = f.scalar("fs").value_or(0.0);
+    // fs ≤ 0 says nothing (the time variables decide); a positive fs must be a plausible rate, or k/fs overflows.
+    if (fs > 0.0 && (fs < 1e-3 || fs > 1e6)) {
+        fail(tr("%1: variable 'fs' must be a sample rate in Hz between 0.001 and 1e6 (it is %2)")
+                 .arg(q(path))
+                 .arg(fs, 0, 'g', 17));
+    }
     std::optional<std::vector<double>> time = readVector(f, "t_imu");
     std::string timeVar = "t_imu";
     if (!time && !f.has("real_base_angle")) {
@@ -782,6 +832,12 @@ Recording importLabMat(const std::string& path) {
         rec.rateHz = fs;
     } else if (n > 1) {
         rec.rateHz = static_cast<double>(n - 1) / (rec.time.back() - rec.time.front());
+        if (!std::isfinite(rec.rateHz) || rec.rateHz > 1e6) {
+            fail(tr("%1: variable '%2' gives no plausible sample rate (%3 samples in %4 s)")
+                     .arg(q(path), q(timeVar))
+                     .arg(n)
+                     .arg(rec.time.back() - rec.time.front(), 0, 'g', 17));
+        }
     }
 
     // The host's read loop often never fills the last sample: every field of it stays zero.
@@ -803,6 +859,14 @@ Recording importLabMat(const std::string& path) {
     }
     if (quat) {
         lastZero = lastZero && lastIsZero(*quat);
+    }
+    bool temperatureZeroLast = true;
+    rec.temperature = readTemperature(f, n, nFrom, temperatureZeroLast);
+    if (!rec.temperature.empty()) {
+        lastZero = lastZero && temperatureZeroLast;
+        rec.metadata["temperature"] = f.has("temperature")
+                                          ? "LSM6DS33, raw 'temperature'·0.0625 + 25 °C (reference-hardware.md §2.3)"
+                                          : "LSM6DS33, 'temperature_C' as stored, °C";
     }
 
     for (const StreamSpec& s : kStreams) {
@@ -1074,10 +1138,27 @@ AlignmentPolynomials loadAlignmentPolynomials(const std::string& path) {
     Poly4* dest[] = {&out.yawSetYaw,   &out.yawSetRoll,   &out.yawSetPitch,
                      &out.pitchSetYaw, &out.pitchSetRoll, &out.pitchSetPitch};
     std::map<std::string, std::vector<double>> rows;
+    bool offsetOnly = false;
     switch (kindOf(bytes)) {
         case TextKind::Json: {
-            // {"pol_yaw": [p1..p5], ...} or {"pol_yaw": {"coefficients": [p1..p5], ...}, ...}
+            // {"pol_yaw": [p1..p5], ...} or {"pol_yaw": {"coefficients": [p1..p5], ...}, ...}, and/or the constant
+            // offset of `rimu align --offset`: {"offset": {"quaternion": [w, x, y, z], ...}}
             const QJsonObject o = readJsonObject(path, bytes);
+            if (o.contains(QLatin1String("offset"))) {
+                const QJsonValue quat = o.value(QLatin1String("offset")).toObject().value(QLatin1String("quaternion"));
+                const std::vector<double> v = jsonNumbers(path, quat, QStringLiteral("offset.quaternion"));
+                const double norm = v.size() == 4 ? std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3])
+                                                  : std::numeric_limits<double>::quiet_NaN();
+                // a unit quaternion written with 17 digits; anything far from unit length is not a rotation
+                if (!std::isfinite(norm) || std::fabs(norm - 1.0) > 1e-6) {
+                    fail(tr("%1: 'offset.quaternion' must be a unit quaternion [w, x, y, z]").arg(q(path)));
+                }
+                out.constantOffset = core::Quaternion<double>{v[0] / norm, v[1] / norm, v[2] / norm, v[3] / norm};
+                offsetOnly = true;
+                for (const char* name : names) {
+                    offsetOnly = offsetOnly && !o.contains(QLatin1String(name));
+                }
+            }
             for (const char* name : names) {
                 QJsonValue v = o.value(QLatin1String(name));
                 if (v.isObject()) {
@@ -1097,7 +1178,7 @@ AlignmentPolynomials loadAlignmentPolynomials(const std::string& path) {
             rows = readNamedRows(path, bytes);
             break;
     }
-    for (size_t i = 0; i < 6; ++i) {
+    for (size_t i = 0; i < 6 && !offsetOnly; ++i) {  // an offset alone leaves the polynomials at zero
         const auto it = rows.find(names[i]);
         if (it == rows.end()) {
             fail(tr("%1: polynomial '%2' is missing (expected pol_yaw, pol_roll, pol_pitch, pitch_pol_yaw, "

@@ -6,6 +6,8 @@
 /// engine's public API (the matio types stay out of every other header).
 
 #include <cstddef>
+#include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -60,6 +62,7 @@ private:
     std::string m_path;
     _mat_t* m_mat = nullptr;
     std::optional<std::vector<std::string>> m_names;
+    std::map<std::string, uint64_t> m_payloads;  ///< v5: stored bytes of each variable (checkV5File)
 };
 
 /// @brief Converts an already read variable (or struct field) to a numeric matrix; throws `InputError` naming
@@ -88,6 +91,24 @@ public:
 private:
     matvar_t* m_var;
 };
+
+/// @brief The structural check of a MATLAB v5 file: every top-level element ends inside the file, every compressed
+/// one decompresses cleanly (zlib's checksum), and every variable's dimensions fit into its stored bytes. libmatio
+/// checks none of this: it lists fewer variables of a cut-off file, imports damaged compressed data, and allocates
+/// whatever a damaged size field says.
+/// @return the payload bytes (decompressed) of each top-level variable by name
+/// @throws InputError naming the file (and the variable, where known)
+std::map<std::string, uint64_t> checkV5File(const std::string& path);
+
+/// @brief The MAT-file version libmatio will read `path` as, decided as `Mat_Open` decides it from bytes 124–127 of
+/// the 128-byte header (version word under a valid endian indicator, the descriptive text is not looked at):
+/// 0x0100 (v5), 0x0200 (v7.3, HDF5), or 0 (anything else, which libmatio would try to parse as a header-less v4
+/// file; we never let it).
+int matHeaderVersion(const std::string& path);
+
+/// @brief False when a variable declares more memory (`declaredBytes`, from its dimensions and class) than
+/// `payloadBytes` stored bytes can describe: each stored element takes at least one byte and at most 16 in memory.
+bool plausibleMemory(uint64_t declaredBytes, uint64_t payloadBytes);
 
 /// @brief Quick content check of a file's first bytes: true for a MATLAB v5 header or a v7.3 (HDF5) file.
 bool looksLikeMatFile(const std::string& head);

@@ -3,6 +3,8 @@
 
 #include "engine/Errors.hpp"
 
+#include "rimu/core/math/AngleMath.hpp"
+
 #include <QApplication>
 #include <QBuffer>
 #include <QFileInfo>
@@ -16,6 +18,7 @@
 #include <QUrl>
 #include <qcustomplot.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -185,6 +188,154 @@ ReportFigure boxFigure(const JigReport& report, const ReportRecording& r, size_t
                     tr("Box plots of the errors per filter (yaw, roll, pitch)."), 2 * kReportFigureHeight);
 }
 
+/// Distinct line colours for up to eight series (scenarios or filters), then repeated.
+QColor seriesColor(size_t i) {
+    static const QColor colors[] = {QColor(0, 90, 181),  QColor(220, 50, 32),  QColor(0, 150, 60),
+                                    QColor(230, 159, 0), QColor(86, 180, 233), QColor(204, 121, 167),
+                                    QColor(0, 0, 0),     QColor(120, 94, 240)};
+    return colors[i % 8];
+}
+
+std::vector<ReportFigure> studyFigures(const ParameterStudy& st) {
+    std::vector<ReportFigure> out;
+    const char* filters[] = {"madgwick", "mahony", "cf"};
+    for (size_t c = 0; c < 3; ++c) {
+        QCustomPlot plot;
+        QString parameter;
+        layoutRows(plot, tr("Parameter study: %1, mean KTE against the parameter").arg(QLatin1String(filters[c])), 1);
+        for (const StudyScenario& sc : st.scenarios) {
+            if (sc.cells.size() != 3) {
+                continue;
+            }
+            const StudyCell& cell = sc.cells[c];
+            parameter = q(cell.parameter);
+            QCPGraph* g = plot.addGraph();
+            g->setData(toQVector(cell.values), toQVector(cell.costs), true);
+            g->setPen(QPen(seriesColor(sc.scenario - 1U), 1.2));
+            g->setName(tr("scenario %1").arg(sc.scenario));
+            g->addToLegend();
+        }
+        plot.xAxis->setLabel(parameter);
+        plot.yAxis->setLabel(tr("mean KTE (°)"));
+        plot.rescaleAxes();
+        plot.legend->setVisible(true);
+        out.push_back(
+            toFigure(plot, QStringLiteral("%1%2.png").arg(QLatin1String(kStudyFigurePrefix), QLatin1String(filters[c])),
+                     tr("Cost (mean KTE of the three axes) against %1 for the scenarios 1–8.").arg(parameter),
+                     kReportFigureHeight));
+    }
+    return out;
+}
+
+ReportFigure staticFigure(const StaticTestResult& r, size_t index) {
+    QCustomPlot plot;
+    layoutRows(plot, tr("%1: yaw error in the counted samples").arg(QFileInfo(q(r.path)).fileName()), 1);
+    const QVector<double> t = toQVector(r.time);
+    for (size_t f = 0; f < r.filters.size(); ++f) {
+        QVector<double> err(t.size(), kNaN);
+        for (qsizetype i = 0; i < t.size(); ++i) {
+            const auto k = static_cast<size_t>(i);
+            const double ref = k < r.referenceDeg.size() ? r.referenceDeg[k] : kNaN;
+            const double yaw = k < r.filters[f].yawDeg.size() ? r.filters[f].yawDeg[k] : kNaN;
+            if (std::isfinite(ref) && std::isfinite(yaw)) {
+                const double d2r = 3.14159265358979323846 / 180.0;
+                err[i] = core::angleDifference(ref * d2r, yaw * d2r) / d2r;
+            }
+        }
+        QCPGraph* g = plot.addGraph();
+        g->setData(t, err, true);
+        g->setPen(QPen(seriesColor(f), 1.0));
+        g->setName(q(r.filters[f].filter));
+        g->addToLegend();
+    }
+    plot.xAxis->setLabel(tr("time (s)"));
+    plot.yAxis->setLabel(tr("yaw error (°)"));
+    plot.rescaleAxes();
+    plot.legend->setVisible(true);
+    return toFigure(plot, QStringLiteral("%1%2.png").arg(QLatin1String(kStaticFigurePrefix)).arg(index),
+                    tr("Yaw error (nominal − estimate, wrapped) of each filter in the counted part of every step."),
+                    kReportFigureHeight);
+}
+
+ReportFigure longTermFigure(const LongTermResult& r, size_t index) {
+    QCustomPlot plot;
+    const bool temperature = !r.displayTemperature.empty();
+    const auto rects = layoutRows(
+        plot, tr("%1: Euler angles (10 s moving average)").arg(QFileInfo(q(r.path)).fileName()), temperature ? 4 : 3);
+    const bool hours = r.durationSeconds > 7200.0;
+    QVector<double> t = toQVector(r.displayTime);
+    if (hours) {
+        for (double& x : t) {
+            x /= 3600.0;
+        }
+    }
+    for (size_t a = 0; a < 3; ++a) {
+        QCPAxisRect* rect = rects[a];
+        for (size_t f = 0; f < r.filters.size(); ++f) {
+            QVector<double> v(t.size());
+            for (qsizetype i = 0; i < t.size(); ++i) {
+                v[i] = axisOf(r.filters[f].displayDeg[static_cast<size_t>(i)], a);
+            }
+            QCPGraph* g = plot.addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+            g->setData(t, v, true);
+            g->setPen(QPen(seriesColor(f), 1.0));
+            g->setName(q(r.filters[f].filter));
+            if (a == 0) {
+                g->addToLegend();
+            }
+        }
+        rect->axis(QCPAxis::atLeft)->setLabel(tr("%1 (°)").arg(tr(kAxisNames[a])));
+        rect->axis(QCPAxis::atBottom)->rescale();
+        rect->axis(QCPAxis::atLeft)->rescale();
+        rect->axis(QCPAxis::atLeft)->scaleRange(1.1);
+    }
+    if (temperature) {
+        QCPAxisRect* rect = rects[3];
+        QCPGraph* g = plot.addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+        g->setData(t, toQVector(r.displayTemperature), true);
+        g->setPen(QPen(Qt::darkRed, 1.2));
+        rect->axis(QCPAxis::atLeft)->setLabel(tr("temperature (°C)"));
+        rect->axis(QCPAxis::atBottom)->rescale();
+        rect->axis(QCPAxis::atLeft)->rescale();
+        rect->axis(QCPAxis::atLeft)->scaleRange(1.1);
+    }
+    rects.back()->axis(QCPAxis::atBottom)->setLabel(hours ? tr("time (h)") : tr("time (s)"));
+    plot.legend->setVisible(true);
+    return toFigure(plot, QStringLiteral("%1%2.png").arg(QLatin1String(kLongTermFigurePrefix)).arg(index),
+                    tr("Euler angles of each filter relative to q0, smoothed by a 10 s moving average for display."),
+                    2 * kReportFigureHeight);
+}
+
+ReportFigure disturbanceFigure(const DisturbanceResult& r, size_t index) {
+    QCustomPlot plot;
+    const int rows = static_cast<int>(std::max<size_t>(1, r.sets.size()));
+    const auto rects =
+        layoutRows(plot, tr("%1: deviation from the initial orientation").arg(QFileInfo(q(r.path)).fileName()), rows);
+    const QVector<double> t = toQVector(r.displayTime);
+    for (size_t s = 0; s < r.sets.size(); ++s) {
+        QCPAxisRect* rect = rects[s];
+        for (size_t f = 0; f < r.sets[s].filters.size(); ++f) {
+            QCPGraph* g = plot.addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+            g->setData(t, toQVector(r.sets[s].filters[f].displayTotalDeg), true);
+            g->setPen(QPen(seriesColor(f), 1.0));
+            g->setName(q(r.sets[s].filters[f].filter));
+            if (s == 0) {
+                g->addToLegend();
+            }
+        }
+        rect->axis(QCPAxis::atLeft)
+            ->setLabel(tr("%1 set: rotation (°)").arg(QLatin1String(parameterSetName(r.sets[s].set))));
+        rect->axis(QCPAxis::atBottom)->rescale();
+        rect->axis(QCPAxis::atLeft)->rescale();
+        rect->axis(QCPAxis::atLeft)->scaleRange(1.1);
+    }
+    rects.back()->axis(QCPAxis::atBottom)->setLabel(tr("time (s)"));
+    plot.legend->setVisible(true);
+    return toFigure(plot, QStringLiteral("%1%2.png").arg(QLatin1String(kDisturbanceFigurePrefix)).arg(index),
+                    tr("Total rotation of each filter's estimate away from its initial orientation q0."),
+                    rows > 1 ? 2 * kReportFigureHeight : kReportFigureHeight);
+}
+
 [[noreturn]] void cannotWrite(const QString& path, const QString& why) {
     throw InputError(tr("cannot write %1: %2").arg(path, why).toStdString());
 }
@@ -240,6 +391,36 @@ std::vector<ReportFigure> renderJigFigures(const JigReport& report) {
         out.push_back(boxFigure(report, rec, r));
     }
     return out;
+}
+
+std::vector<ReportFigure> renderExtraFigures(const ReportExtras& extras) {
+    std::vector<ReportFigure> out;
+    if (extras.study) {
+        for (ReportFigure& f : studyFigures(*extras.study)) {
+            out.push_back(std::move(f));
+        }
+    }
+    for (size_t i = 0; i < extras.staticTests.size(); ++i) {
+        out.push_back(staticFigure(extras.staticTests[i], i));
+    }
+    for (size_t i = 0; i < extras.longTerm.size(); ++i) {
+        out.push_back(longTermFigure(extras.longTerm[i], i));
+    }
+    for (size_t i = 0; i < extras.disturbance.size(); ++i) {
+        out.push_back(disturbanceFigure(extras.disturbance[i], i));
+    }
+    return out;
+}
+
+void writeReport(const QString& path, const JigReport* jig, const ReportExtras& extras, const ReportHeader& header,
+                 const std::vector<ReportFigure>& jigFigures, const std::vector<ReportFigure>& extraFigures) {
+    ReportFormat format = ReportFormat::Html;
+    const bool pdf = reportFormatFromPath(path, format) && format == ReportFormat::Pdf;
+    const QString html = reportHtml(jig, extras, header, jigFigures, extraFigures,
+                                    pdf ? FigureEmbedding::Name : FigureEmbedding::DataUri);
+    std::vector<ReportFigure> all = jigFigures;
+    all.insert(all.end(), extraFigures.begin(), extraFigures.end());
+    writeFile(path, html, html, all);
 }
 
 bool reportFormatFromPath(const QString& path, ReportFormat& format) {

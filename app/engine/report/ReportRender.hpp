@@ -5,6 +5,7 @@
 /// rimu_engine stays headless): the plots rendered offscreen to PNG, the HTML or PDF file, and the QApplication the
 /// rendering needs.
 
+#include "engine/report/AnalysisReport.hpp"
 #include "engine/report/JigReport.hpp"
 
 #include <QCoreApplication>
@@ -25,6 +26,12 @@ inline constexpr int kReportFigureHeight = 360;
 /// axis. Needs a QApplication.
 std::vector<ReportFigure> renderJigFigures(const JigReport& report);
 
+/// @brief Renders the figures of the extras (offscreen, needs a QApplication): per filter of the parameter study the
+/// cost-vs-parameter curves of the eight scenarios; per quasi-static recording every filter's yaw error against time
+/// over the counted samples; per long-term recording the 10 s averaged Euler angles (and the temperature); per
+/// disturbance recording every filter's total deviation from q0 against time, one plot row per parameter set.
+std::vector<ReportFigure> renderExtraFigures(const ReportExtras& extras);
+
 /// @brief Output format of a report, from the file name's extension.
 enum class ReportFormat : uint8_t { Html, Pdf };
 
@@ -36,6 +43,11 @@ bool reportFormatFromPath(const QString& path, ReportFormat& format);
 /// @throws InputError naming the file when it cannot be written or has an unknown extension
 void writeJigReport(const QString& path, const JigReport& report, const ReportHeader& header,
                     const std::vector<ReportFigure>& figures);
+
+/// @brief Writes a report of jig runs (may be null: extras only) and extras to `path` atomically (HTML or PDF).
+/// @throws InputError naming the file when it cannot be written or has an unknown extension
+void writeReport(const QString& path, const JigReport* jig, const ReportExtras& extras, const ReportHeader& header,
+                 const std::vector<ReportFigure>& jigFigures, const std::vector<ReportFigure>& extraFigures);
 
 /// @brief Writes a BROAD report to `path` (HTML or PDF, atomically).
 /// @throws InputError naming the file when it cannot be written or has an unknown extension

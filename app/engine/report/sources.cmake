@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: Apache-2.0
 # Reports (`rimu report`): the content and HTML in rimu_engine (Qt Core only); the plots (QCustomPlot, offscreen) and
 # the PDF in rimu_report, so that rimu_engine does not depend on widgets.
-target_sources(rimu_engine PRIVATE report/JigReport.hpp report/JigReport.cpp)
+target_sources(rimu_engine PRIVATE report/JigReport.hpp report/JigReport.cpp report/ParameterStudy.hpp
+               report/ParameterStudy.cpp report/AnalysisReport.hpp report/AnalysisReport.cpp)
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets PrintSupport)
 find_package(QCustomPlotQt6 REQUIRED)

@@ -4,8 +4,8 @@
 rimu_add_test(NAME CalibTest GTEST
   SOURCES StatisticsTest.cpp SphereCoverageTest.cpp MagFitTest.cpp GyroFitTest.cpp GyroSim.hpp
   LIBS rimu::engine rimu_test_support LABELS unit)
-rimu_add_test(NAME AlignmentTest GTEST SOURCES AlignmentTest.cpp TimeSyncTest.cpp
-  LIBS rimu::engine rimu_test_support LABELS unit)
+rimu_add_test(NAME AlignmentTest GTEST SOURCES AlignmentTest.cpp TimeSyncTest.cpp OffsetTest.cpp OffsetSim.hpp
+  LIBS rimu::engine rimu::sim rimu_test_support LABELS unit)
 rimu_add_test(NAME AlignLabDataTest GTEST SOURCES AlignLabDataTest.cpp
   LIBS rimu::engine rimu_test_support LABELS integration)
 rimu_add_test(NAME CalibLabDataTest GTEST SOURCES CalibLabDataTest.cpp LabData.hpp
@@ -16,8 +16,8 @@ rimu_add_test(NAME CalibrateCliTest SOURCES CalibrateCliTest.cpp GyroSim.hpp
   LIBS rimu::engine GTest::gtest LABELS integration ARGS $<TARGET_FILE:rimu>)
 add_dependencies(CalibrateCliTest rimu)
 # `rimu align`: bad command lines and files always; the shared alignment runs when present (skipped otherwise).
-rimu_add_test(NAME AlignCliTest SOURCES AlignCliTest.cpp
-  LIBS rimu::engine rimu_test_support GTest::gtest LABELS integration ARGS $<TARGET_FILE:rimu>)
+rimu_add_test(NAME AlignCliTest SOURCES AlignCliTest.cpp OffsetSim.hpp
+  LIBS rimu::engine rimu::sim rimu_test_support GTest::gtest LABELS integration ARGS $<TARGET_FILE:rimu>)
 add_dependencies(AlignCliTest rimu)
 
 # The tool on the shared datasets: skipped (SKIPPED: ...) when they are absent.

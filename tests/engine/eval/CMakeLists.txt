@@ -69,3 +69,59 @@ if(EXISTS "${RIMU_SHARED_DATASETS}/rimu/slow_range_data.mat")
                    -DPROFILE=dissertation -P ${_check})
   set_tests_properties(rimu_bench_slow_range_json PROPERTIES LABELS integration)
 endif()
+
+# The static analyses (quasi-static, long-term, disturbance) on synthetic recordings with known answers.
+rimu_add_test(NAME StaticAnalysesTest GTEST SOURCES StaticAnalysesTest.cpp StaticTestSupport.hpp
+              LIBS rimu::engine rimu::sim LABELS unit)
+
+# `rimu analyze` on synthetic recordings written by a fixture.
+add_executable(WriteStaticRecordings WriteStaticRecordings.cpp StaticTestSupport.hpp)
+rimu_project_target(WriteStaticRecordings)
+target_link_libraries(WriteStaticRecordings PRIVATE rimu::engine rimu::sim)
+set(_an_dir "${CMAKE_CURRENT_BINARY_DIR}/analyze_synthetic")
+add_test(NAME rimu_analyze_fixture COMMAND WriteStaticRecordings "${_an_dir}")
+set_tests_properties(rimu_analyze_fixture PROPERTIES FIXTURES_SETUP rimu_analyze_synthetic LABELS integration)
+set(_an_check "${CMAKE_CURRENT_SOURCE_DIR}/CheckAnalyzeJson.cmake")
+set(_an_cal "--mag-cal;${_an_dir}/unit_cal.csv")
+add_test(NAME rimu_analyze_static_json
+         COMMAND ${CMAKE_COMMAND} -DRIMU=$<TARGET_FILE:rimu>
+                 "-DARGS=static;${_an_dir}/static_rests.mat;--profile;default;${_an_cal};--count-seconds;5;--filters;bno,madgwick,mahony"
+                 "-DKEYS=recordings/0/filters/madgwick/kte_deg;recordings/0/filters/madgwick/rmse_deg;recordings/0/filters/madgwick/std_deg;recordings/0/filters/bno/samples;recordings/0/steps/9/nominal_deg;recordings/0/filters/mahony/params/mahony.kp"
+                 "-DSTRINGS=analysis=static;profile=default;parameter_set=mid;recordings/0/step_source=rest detection"
+                 -P ${_an_check})
+add_test(NAME rimu_analyze_static_table
+         COMMAND rimu analyze static ${_an_dir}/static_rests.mat --profile default --mag-cal ${_an_dir}/unit_cal.csv
+                 --count-seconds 5 --filters bno,madgwick)
+set_tests_properties(rimu_analyze_static_table PROPERTIES
+  PASS_REGULAR_EXPRESSION "filter +yaw KTE° +RMSE° +σ° +samples\nbno +0\\.94[0-9]+ +0\\.94[0-9]+ +0\\.[23][0-9]+ +[0-9]+\nmadgwick ")
+add_test(NAME rimu_analyze_longterm_json
+         COMMAND ${CMAKE_COMMAND} -DRIMU=$<TARGET_FILE:rimu>
+                 "-DARGS=longterm;${_an_dir}/longterm.mat;--profile;default;${_an_cal};--short-window;2;--long-window;20;--drift-first;20:40;--drift-second;80:100;--params;slow;--filters;bno,madgwick"
+                 "-DKEYS=recordings/0/filters/bno/noise_energy_deg2/short/yaw;recordings/0/filters/madgwick/noise_energy_deg2/long/pitch;recordings/0/filters/madgwick/drift_deg/yaw;recordings/0/filters/bno/temperature_correlation/yaw;recordings/0/temperature/max_degc;recordings/0/duration_s"
+                 "-DSTRINGS=analysis=longterm;parameter_set=slow"
+                 -P ${_an_check})
+add_test(NAME rimu_analyze_disturbance_json
+         COMMAND ${CMAKE_COMMAND} -DRIMU=$<TARGET_FILE:rimu>
+                 "-DARGS=disturbance;${_an_dir}/disturbance.mat;${_an_cal};--filters;bno,madgwick,mahony;--set;mahony.kp=1"
+                 "-DKEYS=recordings/0/parameter_sets/slow/filters/madgwick/peak_deviation_deg/total;recordings/0/parameter_sets/mid/filters/madgwick/peak_deviation_deg/yaw;recordings/0/parameter_sets/mid/filters/mahony/peak_time_s/total;recordings/0/parameter_sets/slow/filters/mahony/params/mahony.kp"
+                 "-DSTRINGS=analysis=disturbance;profile=dissertation"
+                 -P ${_an_check})
+set(_an_tests rimu_analyze_static_json rimu_analyze_static_table rimu_analyze_longterm_json
+    rimu_analyze_disturbance_json)
+function(rimu_analyze_rejects name expect)
+  add_test(NAME rimu_analyze_rejects_${name}
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:rimu>;analyze;${ARGN}" "-DEXPECT=${expect}" -P ${_fail})
+  set(_an_tests ${_an_tests} rimu_analyze_rejects_${name} PARENT_SCOPE)
+endfunction()
+rimu_analyze_rejects(unknown_option "frobnicate" static ${_an_dir}/static_rests.mat --frobnicate)
+rimu_analyze_rejects(unknown_analysis "wobble" wobble ${_an_dir}/static_rests.mat)
+rimu_analyze_rejects(bad_params "--params" disturbance ${_an_dir}/disturbance.mat ${_an_cal} --params fast)
+rimu_analyze_rejects(foreign_option "--short-window" static ${_an_dir}/static_rests.mat --short-window 5)
+rimu_analyze_rejects(missing_file "absent\\.mat" static ${_an_dir}/absent.mat)
+rimu_analyze_rejects(no_file "no recording" longterm)
+rimu_analyze_rejects(window_outside "--drift-second" longterm ${_an_dir}/longterm.mat ${_an_cal} --drift-second 100:200)
+rimu_analyze_rejects(unknown_parameter "madgwick\\.gamma" disturbance ${_an_dir}/disturbance.mat ${_an_cal}
+                     --set madgwick.gamma=1)
+rimu_analyze_rejects(too_short "399" static ${_an_dir}/disturbance.mat ${_an_cal})
+rimu_analyze_rejects(no_calibration "Open_space_cal_mat" static ${_an_dir}/static_rests.mat --profile default)
+set_tests_properties(${_an_tests} PROPERTIES FIXTURES_REQUIRED rimu_analyze_synthetic LABELS integration)

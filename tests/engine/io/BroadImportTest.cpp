@@ -136,6 +136,9 @@ TEST_F(BroadImport, WrongShapesLengthsAndValuesAreNamed) {
         {TestVar::logical("movement", move), "variable movement must hold 0 or 1, sample 4 is 2"},
         {TestVar::matrix("movement", n, 2, std::vector<double>(2 * n, 1.0)), "variable movement must be N×1"},
         {TestVar::scalar("sampling_rate", 0.0), "variable sampling_rate must be a positive rate"},
+        // found by MatImportFuzz: a denormal rate made every time k/rate but the first infinite
+        {TestVar::scalar("sampling_rate", 2.1219957909652723e-314), "variable sampling_rate must be a positive rate"},
+        {TestVar::scalar("sampling_rate", 1e9), "variable sampling_rate must be a positive rate"},
         {TestVar::matrix("sampling_rate", 1, 2, {100.0, 200.0}), "variable sampling_rate must be a scalar"},
         {TestVar::chars("sampling_rate", "285"), "variable sampling_rate must be numeric"},
         {TestVar::chars("imu_gyr", "abc"), "variable imu_gyr must be numeric"},

@@ -12,6 +12,8 @@ rimu_add_test(NAME EngineIoTest GTEST
     BroadImportTest.cpp
     DetectionTest.cpp
     ExportTest.cpp
+    LabTemperatureTest.cpp
+    MatRobustnessTest.cpp
   LIBS rimu_io_test_support
   LABELS unit)
 
@@ -21,3 +23,8 @@ rimu_add_test(NAME BroadEvaluationTest GTEST SOURCES BroadEvaluationTest.cpp LIB
 # The 4 BROAD trials of ../shared/datasets (skips when absent).
 rimu_add_test(NAME BroadSharedDataTest GTEST SOURCES BroadSharedDataTest.cpp LIBS rimu_io_test_support
   LABELS integration)
+
+# `rimu export` on an action 0xAA recording written by the test (temperature.csv, no BNO055 magnetometer).
+rimu_add_test(NAME ExportCliTest SOURCES ExportCliTest.cpp LIBS rimu_io_test_support GTest::gtest
+  LABELS integration ARGS $<TARGET_FILE:rimu>)
+add_dependencies(ExportCliTest rimu)

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <matio.h>
 
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -192,6 +193,98 @@ std::vector<TestVar> replaced(std::vector<TestVar> vars, const TestVar& v) {
         }
     }
     return vars;
+}
+
+std::vector<TestVar> aquireTempWorkspace(size_t n, bool zeroLast, uint32_t seed) {
+    std::mt19937 rng(seed);
+    // Counts of a board lying still: small gyro readings, gravity on z, the LIS3MDL's large hard-iron offset.
+    auto counts = [&](size_t rows, std::array<double, 4> centre, int spread) {
+        std::uniform_int_distribution<int> d(-spread, spread);
+        std::vector<double> v(rows * n);
+        for (size_t c = 0; c < n; ++c) {
+            for (size_t r = 0; r < rows; ++r) {
+                v[c * rows + r] = zeroLast && c + 1 == n ? 0.0 : centre[r] + d(rng);
+            }
+        }
+        return v;
+    };
+    auto scaled = [](std::vector<double> raw, double divisor, double fullScale) {
+        for (double& x : raw) {
+            x = x / divisor * fullScale;  // double(raw)/(2^k)*FULL_SCALE, as the script writes it
+        }
+        return raw;
+    };
+    const std::vector<double> giroImu = counts(3, {12, -40, 7, 0}, 30);
+    const std::vector<double> accImu = counts(3, {-120, 60, 4090, 0}, 40);
+    const std::vector<double> magImu = counts(3, {15680, 8680, 2760, 0}, 400);
+    const std::vector<double> accBno = counts(3, {-15, 8, 1004, 0}, 10);
+    const std::vector<double> giroBno = counts(3, {0, 1, -1, 0}, 3);
+    const std::vector<double> q = counts(4, {-12900, 400, -290, 9800}, 20);
+    // LSM6DS33 temperature around 31 °C, with a few readings below 25 °C (negative counts)
+    std::vector<double> temperature = counts(1, {96, 0, 0, 0}, 150);
+    std::vector<double> temperatureC(n);
+    for (size_t k = 0; k < n; ++k) {
+        temperatureC[k] = temperature[k] * 0.0625 + 25.0;
+    }
+    std::vector<double> t(n);
+    for (size_t k = 0; k < n; ++k) {
+        t[k] = static_cast<double>(k) / 100.0;
+    }
+    return {
+        TestVar::matrix("giro_imu", 3, n, giroImu),
+        TestVar::matrix("acc_imu", 3, n, accImu),
+        TestVar::matrix("mag_imu", 3, n, magImu),
+        TestVar::matrix("acc_bno", 3, n, accBno),
+        TestVar::matrix("mag_bno", 3, n, std::vector<double>(3 * n, 0.0)),
+        TestVar::matrix("giro_bno", 3, n, giroBno),
+        TestVar::matrix("Q", 4, n, q),
+        TestVar::matrix("temperature", 1, n, temperature),
+        TestVar::matrix("giro_imu_dps", 3, n, scaled(giroImu, 32768.0, 1000.0)),
+        TestVar::matrix("acc_imu_g", 3, n, scaled(accImu, 32768.0, 8.0)),
+        TestVar::matrix("mag_imu_gaus", 3, n, scaled(magImu, 32768.0, 4.0)),
+        TestVar::matrix("giro_bno_dps", 3, n, scaled(giroBno, 32768.0, 2000.0)),
+        TestVar::matrix("acc_bno_g", 3, n, scaled(accBno, 8192.0, 8.0)),
+        TestVar::matrix("temperature_C", 1, n, temperatureC),
+        TestVar::matrix("t", 1, n, t),
+        TestVar::scalar("fs", 100.0),
+        TestVar::scalar("time_sample", static_cast<double>(n) / 100.0),
+        TestVar::scalar("n_amostras", static_cast<double>(n)),
+        TestVar::scalar("ACTION", 170.0),
+        TestVar::scalar("BLUETOOTH", 0.0),
+        TestVar::scalar("COM_imu_baud", 460800.0),
+        TestVar::matrix("msg", 1, 5, {83, 172, 170, 0, 0}),
+        TestVar::scalar("G_MAX_IMU", 8.0),
+        TestVar::scalar("G_MAX_BNO", 8.0),
+        TestVar::scalar("DPS_MAX_IMU", 1000.0),
+        TestVar::scalar("DPS_MAX_BNO", 2000.0),
+        TestVar::scalar("GAUSS_MAX_IMU", 4.0),
+        TestVar::scalar("MICRO_TESLA_XY_MAX", 1300.0),
+        TestVar::scalar("MICRO_TESLA_Z_MAX", 2500.0),
+    };
+}
+
+std::vector<TestVar> longTermVars(const std::vector<TestVar>& workspace) {
+    // save(name, 'acc_bno_g', 'acc_imu_g', 'giro_bno_dps', 'giro_imu_dps', 'i', 'mag_imu_gaus', 'MICRO_TESLA_XY_MAX',
+    //      'MICRO_TESLA_Z_MAX', 'time_sample', 'temperature_C', 'G_MAX_BNO', 'G_MAX_IMU', 'GAUSS_MAX_IMU',
+    //      'DPS_MAX_BNO', 't', 'Q')
+    std::vector<TestVar> out;
+    for (const char* name : {"acc_bno_g", "acc_imu_g", "giro_bno_dps", "giro_imu_dps", "mag_imu_gaus",
+                             "MICRO_TESLA_XY_MAX", "MICRO_TESLA_Z_MAX", "time_sample", "temperature_C", "G_MAX_BNO",
+                             "G_MAX_IMU", "GAUSS_MAX_IMU", "DPS_MAX_BNO", "t", "Q"}) {
+        out.push_back(findVar(workspace, name));
+    }
+    out.push_back(TestVar::scalar("i", 7.0));
+    return out;
+}
+
+TestVar findVar(const std::vector<TestVar>& vars, const std::string& name) {
+    for (const TestVar& v : vars) {
+        if (v.name == name) {
+            return v;
+        }
+    }
+    ADD_FAILURE() << "no variable " << name;
+    return TestVar{};
 }
 
 void writeBytes(const std::string& path, const std::string& bytes) {

@@ -74,6 +74,17 @@ std::vector<TestVar> without(std::vector<TestVar> vars, const std::string& name)
 /// Replaces the variable of the same name.
 std::vector<TestVar> replaced(std::vector<TestVar> vars, const TestVar& v);
 
+/// The workspace of `aquireIMU_BNO_4_temp.m` (RIMU action 0xAA, 40-byte packets with the LSM6DS33 temperature) as a
+/// `save` after a run of `n` samples writes it: the raw counts giro_imu, acc_imu, mag_imu, acc_bno, giro_bno, Q and
+/// `temperature` (1×n), `mag_bno` left at its preallocated zeros, the script's scaled variables (giro_imu_dps,
+/// acc_imu_g, mag_imu_gaus ×4/32768, giro_bno_dps, acc_bno_g, temperature_C = temperature·0.0625 + 25), `t`, fs,
+/// ACTION = 170 and the full-scale constants. Seeded counts; the last sample is all zero when `zeroLast`.
+std::vector<TestVar> aquireTempWorkspace(size_t n, bool zeroLast, uint32_t seed = 1);
+/// The variables `aquire_long_term.m` saves from that workspace (scaled values, temperature_C, t, Q, constants).
+std::vector<TestVar> longTermVars(const std::vector<TestVar>& workspace);
+/// The variable `name` of `vars`; fails the test (and returns an empty one) when absent.
+TestVar findVar(const std::vector<TestVar>& vars, const std::string& name);
+
 /// Writes bytes to a file.
 void writeBytes(const std::string& path, const std::string& bytes);
 /// Reads a whole file.
