@@ -160,8 +160,9 @@ struct StaticTestParams {
     /// Left out after a move before any sample counts, s (when a step is shorter than settle + count + guard).
     /// Default 2
     double settleSeconds = 2.0;
-    /// Shortest rest that is a step, s. Default 5
-    double minStepSeconds = 5.0;
+    /// Shortest rest that is a step, s. Default 3 (the alignment runs rest 5 s between moves, which the jig's reply
+    /// jitter can shorten by a few tens of ms)
+    double minStepSeconds = 3.0;
     /// Without a jig command list: the nominal angle of the i-th rest (0-based) is firstDeg + i·stepDeg. Defaults
     /// 0° and −10° (the dissertation's 0, −10, …, −90° steps)
     double firstDeg = 0.0;
