@@ -131,9 +131,12 @@ void offsetSummary(QTextStream& out, const QString& file, const engine::Constant
                .arg(f.residualAfterDeg.z, 0, 'f', 4)
                .arg(f.residualAfterAngleDeg, 0, 'f', 4)
         << "\n";
-    if (!f.yawTurned || !f.pitchTurned) {
-        out << tr("  the jig did not turn about its %1 axis: the rotation about it is not observable (left at zero)")
-                   .arg(!f.yawTurned && !f.pitchTurned ? tr("yaw or pitch") : (!f.yawTurned ? tr("yaw") : tr("pitch")))
+    for (const engine::Vec3& a : f.unobservableAxes) {
+        out << tr("  the jig never turned about the IMU axis [%1, %2, %3]: the rotation about it is not observable "
+                  "(left at zero)")
+                   .arg(a.x, 0, 'f', 3)
+                   .arg(a.y, 0, 'f', 3)
+                   .arg(a.z, 0, 'f', 3)
             << "\n";
     }
     if (!f.converged) {

@@ -6,8 +6,8 @@
 //
 // Invariants checked on every input (a violation aborts, which libFuzzer reports as a crash):
 // 1. The only exception that leaves an importer is InputError, and its message names the file.
-// 2. A recording that is returned passes checkConsistency, has a finite time that never decreases and a finite rate,
-//    and its BNO055 quaternions are unit or NaN.
+// 2. A recording that is returned passes checkConsistency, has a finite time that never decreases and a finite rate;
+//    the lab importer's BNO055 quaternions are unit or NaN (it normalises Q as the scripts do).
 // 3. A calibration that is returned is finite.
 //
 // v7.3 inputs are not fuzzed: a v7.3 file is HDF5, and libhdf5 1.10 (Debian 12) reads out of bounds on damaged HDF5
@@ -77,7 +77,7 @@ bool opensAsHdf5(const uint8_t* data, size_t size) {
     return false;
 }
 
-void checkRecording(const Recording& r) {
+void checkRecording(const Recording& r, bool unitQuaternions = false) {
     require(!checkConsistency(r).has_value());
     require(std::isfinite(r.rateHz));
     for (size_t k = 0; k < r.time.size(); ++k) {
@@ -86,7 +86,7 @@ void checkRecording(const Recording& r) {
     }
     for (const Quat& q : r.bnoQuat) {
         const double n = q.norm();
-        require(std::isnan(n) || std::fabs(n - 1.0) < 1e-9);
+        require(!unitQuaternions || std::isnan(n) || std::fabs(n - 1.0) < 1e-9);
     }
     for (const auto& [name, s] : r.streams) {
         require(!name.empty());
@@ -121,7 +121,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         require(out.good());
     }
     guarded([&] { checkRecording(loadRecording(path)); });
-    guarded([&] { checkRecording(importLabMat(path)); });
+    guarded([&] { checkRecording(importLabMat(path), true); });  // quatnormalize(Q')
     guarded([&] { checkRecording(importBroadMat(path)); });
     guarded([&] {
         const MagCalibration c = loadMagCalibration(path);

@@ -36,4 +36,6 @@ file(MAKE_DIRECTORY "${_mat_work}")
 add_test(NAME MatImportFuzz
   COMMAND MatImportFuzz -max_total_time=10 -timeout=5 -rss_limit_mb=2048 -print_final_stats=1
           -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/ "${_mat_work}" "${CMAKE_CURRENT_SOURCE_DIR}/corpus/mat")
-set_tests_properties(MatImportFuzz PROPERTIES LABELS fuzz TIMEOUT 120)
+# A UBSan report is a finding too: stop at it rather than print and go on.
+set_tests_properties(MatImportFuzz PROPERTIES LABELS fuzz TIMEOUT 120
+                     ENVIRONMENT "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1")

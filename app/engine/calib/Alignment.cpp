@@ -414,21 +414,62 @@ ConstantOffsetFit estimateConstantOffset(const std::vector<Quat>& relative, cons
     if (r.empty()) {
         throw InputError(tr("constant offset: no static window with a finite estimate").toStdString());
     }
-    // The fixed point q_off = avg_i(j_i⁻¹ ⊗ q_off ⊗ r_i): the window averages suffice, because a Markley average
-    // commutes with multiplying every sample by the same unit quaternion on either side.
+    // Observability. Near the solution an error δ of q_off (a rotation vector in the IMU frame) comes back from one
+    // pass scaled by the mean of the jig turns R_i seen in the IMU frame (the rotations of r_i): directions that every
+    // R_i leaves in place, the axes the jig never turned about, are neither contracted nor determined, and with real
+    // data the pass would integrate the estimator's mean error along them without end. They are the near-null space
+    // of N = Σ (R_i − I)ᵀ(R_i − I); updates are projected off them, so they stay at zero.
+    Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+    for (const Quat& ri : r) {
+        const core::Matrix3<double> d = ri.toDcm();
+        Eigen::Matrix3d rot;
+        for (uint8_t a = 0; a < 3; ++a) {
+            for (uint8_t b = 0; b < 3; ++b) {
+                rot(a, b) = d(a, b);
+            }
+        }
+        const Eigen::Matrix3d diff = rot - Eigen::Matrix3d::Identity();
+        normal += diff.transpose() * diff;
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(normal);
+    Eigen::Matrix3d project = Eigen::Matrix3d::Identity();
+    const double largest = eig.eigenvalues()(2);
+    for (Eigen::Index k = 0; k < 3; ++k) {
+        // relative threshold 1e-3: turns of less than about 2° (rms) about the other axes do not determine an axis
+        if (!(eig.eigenvalues()(k) > 1e-3 * largest) || !(largest > 1e-12)) {
+            const Eigen::Vector3d v = eig.eigenvectors().col(k);
+            project -= v * v.transpose();
+            fit.unobservableAxes.push_back(Vec3{v(0), v(1), v(2)});
+        }
+    }
+    // The fixed point q_off = avg_i(j_i⁻¹ ⊗ q_off ⊗ r_i), each step projected: the window averages suffice, because a
+    // Markley average commutes with multiplying every sample by the same unit quaternion on either side.
     Quat m = Quat::identity();
     for (fit.iterations = 1; fit.iterations <= options.maxIterations; ++fit.iterations) {
         core::QuaternionAverager<double> avg;
         for (size_t i = 0; i < r.size(); ++i) {
             avg.add(j[i].conjugate() * m * r[i]);
         }
-        const Quat next = avg.mean();
-        const double change = (m.conjugate() * next).angle();
-        m = next;
-        if (change < options.toleranceRad) {
+        const Vec3 step = (m.conjugate() * avg.mean()).toRotationVector();
+        const Eigen::Vector3d projected = project * Eigen::Vector3d(step.x, step.y, step.z);
+        m = (m * Quat::fromRotationVector(Vec3{projected(0), projected(1), projected(2)})).normalized();
+        if (projected.norm() < options.toleranceRad) {
             fit.converged = true;
             break;
         }
+    }
+    // Along an unobservable axis a every q_off ⊗ exp(α·a) fits as well; the convention is the smallest rotation of
+    // that family (no rotation about a at all): tan(α/2) = −(v·a)/w. The projected steps keep it only to first order.
+    if (fit.unobservableAxes.size() >= 3) {
+        m = Quat::identity();
+    } else {
+        for (const Vec3& a : fit.unobservableAxes) {
+            const double alpha = -2.0 * std::atan2(m.x * a.x + m.y * a.y + m.z * a.z, m.w);
+            m = (m * Quat::fromAxisAngle(a, alpha)).normalized();
+        }
+    }
+    if (m.w < 0.0) {
+        m = -m;
     }
     fit.iterations = std::min(fit.iterations, options.maxIterations);
     fit.offset = m;
@@ -557,6 +598,11 @@ QJsonObject constantOffsetToJson(const ConstantOffsetFit& fit, const std::string
     o[QStringLiteral("lag_applied")] = fit.lagApplied;
     o[QStringLiteral("iterations")] = fit.iterations;
     o[QStringLiteral("converged")] = fit.converged;
+    QJsonArray unobservable;
+    for (const Vec3& a : fit.unobservableAxes) {
+        unobservable.append(QJsonArray{number(a.x), number(a.y), number(a.z)});
+    }
+    o[QStringLiteral("unobservable_axes")] = unobservable;
     QJsonObject turned;
     turned[QStringLiteral("yaw")] = fit.yawTurned;
     turned[QStringLiteral("pitch")] = fit.pitchTurned;
@@ -569,8 +615,9 @@ QJsonObject constantOffsetToJson(const ConstantOffsetFit& fit, const std::string
     o[QStringLiteral("convention")] =
         tr("q_off (w, x, y, z) is the IMU body frame in the jig's top-plate frame: at rest q_jig⁻¹ ⊗ q_imu = q_off. "
            "rimu bench --alignment FILE removes it from every estimate (q ⊗ q_off⁻¹) before the initial orientation. "
-           "spread: σ over the static windows; residual: RMS error against the jig over their samples. A rotation "
-           "about a jig axis that never turned is not observable and stays zero.");
+           "spread: σ over the static windows; residual: RMS error against the jig over their samples. "
+           "unobservable_axes: IMU-frame axes the jig never turned about; the rotation about them is not determined "
+           "and stays zero.");
     QJsonObject json;
     json[QStringLiteral("offset")] = o;
     return json;

@@ -110,8 +110,9 @@ extern const char* const kAlignmentPolynomialNames[2][3];
 // q_jig⁻¹ ⊗ q_J = q_off. As q_J itself depends on q_off, q_off is the fixed point of
 //   q_off ← Markley average over the static windows of q_jig⁻¹ ⊗ q_off ⊗ (q0* ⊗ q),
 // iterated from the identity. A rotation about an axis the jig never turned about is not observable (it commutes
-// with every q_jig); the iteration leaves it at zero. Removing the offset turns the estimate into the top plate's:
-// q ⊗ q_off⁻¹, which is what `JigEvaluation` applies when an alignment file carries an offset.
+// with every q_jig); the iteration is projected off such axes and leaves the rotation about them at zero. Removing the
+// offset turns the estimate into the top plate's: q ⊗ q_off⁻¹, which is what `JigEvaluation` applies when an alignment
+// file carries an offset.
 
 /// @brief Settings of `fitConstantOffset`.
 struct OffsetOptions {
@@ -144,11 +145,14 @@ struct ConstantOffsetFit {
     int iterations = 0;                           ///< fixed-point iterations made
     bool converged = false;                       ///< the change fell below the tolerance
     bool yawTurned = false, pitchTurned = false;  ///< whether the windows span the jig's yaw and pitch axes
-    std::string filter;                           ///< estimator used
-    std::string profile;                          ///< evaluation profile
-    int lag = 0;                                  ///< the estimator's lag, samples
-    bool lagApplied = false;                      ///< whether the estimate was shifted by it
-    std::vector<std::string> notes;               ///< the evaluation's notes and fixes
+    /// IMU-frame axes (unit) the jig never turned about (a yaw-only run: the jig's z axis): the rotation about them
+    /// is not determined and is left at zero
+    std::vector<Vec3> unobservableAxes;
+    std::string filter;              ///< estimator used
+    std::string profile;             ///< evaluation profile
+    int lag = 0;                     ///< the estimator's lag, samples
+    bool lagApplied = false;         ///< whether the estimate was shifted by it
+    std::vector<std::string> notes;  ///< the evaluation's notes and fixes
 };
 
 /// @brief The jig's rests on the IMU time axis: runs of samples whose jig angles do not change (the nearest
@@ -179,8 +183,9 @@ ConstantOffsetFit fitConstantOffset(const Recording& recording, const JigEvaluat
 
 /// @brief The JSON of `rimu align --offset`: {"offset": {"quaternion": [w, x, y, z], "euler_zxy_deg", "angle_deg",
 /// "spread_deg", "residual_before_deg", "residual_after_deg", "windows", "file", "filter", "profile", "lag",
-/// "lag_applied", "iterations", "converged", "jig_axes_turned", "notes", "convention"}}; `loadAlignmentPolynomials`
-/// reads it (the offset alone, or next to polynomials), so it can be given to `rimu bench --alignment`.
+/// "lag_applied", "iterations", "converged", "unobservable_axes", "jig_axes_turned", "notes", "convention"}};
+/// `loadAlignmentPolynomials` reads it (the offset alone, or next to polynomials), so it can be given to `rimu bench
+/// --alignment`.
 QJsonObject constantOffsetToJson(const ConstantOffsetFit& fit, const std::string& file);
 
 }  // namespace rimu::engine

@@ -745,6 +745,9 @@ Recording importLabMat(const std::string& path) {
 
     int action = -1;
     if (auto a = f.scalar("ACTION")) {
+        if (*a != std::floor(*a) || *a < 0.0 || *a > 255.0) {
+            fail(tr("%1: variable 'ACTION' must be a RIMU action code 0–255 (it is %2)").arg(q(path)).arg(*a));
+        }
         action = static_cast<int>(*a);
         rec.metadata["action"] =
             "0x" + QStringLiteral("%1").arg(action, 2, 16, QLatin1Char('0')).toUpper().toStdString();
@@ -919,11 +922,21 @@ Recording importLabMat(const std::string& path) {
         rec.bnoQuat.resize(n);
         const double nan = std::numeric_limits<double>::quiet_NaN();
         for (size_t k = 0; k < n; ++k) {
-            const double w = quat->at(0, k);
-            const double x = quat->at(1, k);
-            const double y = quat->at(2, k);
-            const double z = quat->at(3, k);
-            const double norm = std::sqrt(w * w + x * x + y * y + z * z);
+            double w = quat->at(0, k);
+            double x = quat->at(1, k);
+            double y = quat->at(2, k);
+            double z = quat->at(3, k);
+            double norm = std::sqrt(w * w + x * x + y * y + z * z);
+            const double scale = std::max({std::fabs(w), std::fabs(x), std::fabs(y), std::fabs(z)});
+            if (scale > 0.0 && !(norm > 1e-150 && std::isfinite(norm))) {
+                // squares of extreme values overflow or underflow: scale by the largest component first (the
+                // ordinary path stays MATLAB's w/norm, bit for bit)
+                w /= scale;
+                x /= scale;
+                y /= scale;
+                z /= scale;
+                norm = std::sqrt(w * w + x * x + y * y + z * z);
+            }
             // quatnormalize(Q'): divide by the norm; a zero quaternion has no orientation (NaN, as in MATLAB)
             rec.bnoQuat[k] = norm > 0.0 ? Quat{w / norm, x / norm, y / norm, z / norm} : Quat{nan, nan, nan, nan};
         }

@@ -139,6 +139,7 @@ TEST(ConstantOffset, RecoversAnInjectedMisalignmentFromAJigRun) {
         EXPECT_NEAR(f.eulerDeg.y, -1.5, 0.05);
         EXPECT_NEAR(f.eulerDeg.z, 3.0, 0.05);
         EXPECT_EQ(f.windows.size(), 4u);  // the rests after each move; the q0 rest is not one of them
+        EXPECT_TRUE(f.unobservableAxes.empty());
         EXPECT_LT(f.spreadDeg.x + f.spreadDeg.y + f.spreadDeg.z, 0.05);
         EXPECT_GT(f.residualBeforeAngleDeg, 1.0);
         EXPECT_LT(f.residualAfterAngleDeg, 0.05);
@@ -173,6 +174,10 @@ TEST(ConstantOffset, AYawOnlyRunDeterminesAllButTheRotationAboutTheJigAxis) {
     const Vec3 est = f.offset.rotateInverse(z);
     const Vec3 truth = spec.mounting.rotateInverse(z);
     EXPECT_LT(std::acos(std::min(1.0, est.dot(truth))) / kDeg, 0.05);
+    // ... the rotation about it is reported as not observable, and left at zero
+    ASSERT_EQ(f.unobservableAxes.size(), 1u);
+    EXPECT_GT(std::fabs(f.unobservableAxes[0].dot(truth)), std::cos(0.05 * kDeg));
+    EXPECT_LT(std::fabs(f.offset.toRotationVector().dot(f.unobservableAxes[0])), 1e-9);
     // ... and it is all a yaw-only run needs
     EXPECT_LT(f.residualAfterAngleDeg, 0.05);
 }

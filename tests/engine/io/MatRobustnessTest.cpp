@@ -208,4 +208,28 @@ TEST(MatRobustness, ImplausibleSampleRatesAreNamed) {
     }
 }
 
+TEST(MatRobustness, ExtremeActionCodesAndQuaternions) {
+    ScratchDir dir;
+    const std::vector<TestVar> workspace = rimu::test::aquireTempWorkspace(20, false);
+    // an ACTION beyond int (MatImportFuzz: the conversion was undefined behaviour)
+    for (const double action : {1e300, -1.0, 170.5}) {
+        const std::string path = dir.file("action.mat");
+        rimu::test::writeMat(path, rimu::test::replaced(workspace, TestVar::scalar("ACTION", action)));
+        expectRefused(path, {"'ACTION'"});
+    }
+    // quaternion counts whose squares overflow or underflow still normalise (MatImportFuzz: they became zero)
+    std::vector<double> q = rimu::test::findVar(workspace, "Q").data;
+    for (size_t i = 0; i < 4; ++i) {
+        q[i] = 1e300 * static_cast<double>(i + 1);
+        q[4 + i] = 1e-300 * static_cast<double>(i + 1);
+    }
+    const std::string path = dir.file("extreme_q.mat");
+    rimu::test::writeMat(path, rimu::test::replaced(workspace, TestVar::matrix("Q", 4, 20, q)));
+    const Recording r = loadRecording(path);
+    for (size_t k = 0; k < 2; ++k) {
+        EXPECT_NEAR(r.bnoQuat[k].norm(), 1.0, 1e-12) << "sample " << k;
+        EXPECT_NEAR(r.bnoQuat[k].x / r.bnoQuat[k].w, 2.0, 1e-12) << "sample " << k;
+    }
+}
+
 }  // namespace
