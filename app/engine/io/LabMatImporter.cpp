@@ -4,6 +4,7 @@
 // maintains this importer, the io owner the other formats.
 #include "engine/Errors.hpp"
 #include "engine/io/Import.hpp"
+#include "engine/io/LegacyScaling.hpp"
 #include "engine/io/MatVariables.hpp"
 
 #include "rimu/core/motion/JigCommand.hpp"
@@ -297,10 +298,10 @@ private:
 };
 
 // ---------------------------------------------------------------------------------------------------------------
-// Scalings of reference-hardware.md §2.3, written as the lab's scripts compute them (double(raw)/2^k·FS), so the
-// physical values equal the stored scaled variables bit for bit.
-
-enum class Sensor : uint8_t { LsmGyr, LsmAcc, LisMag, BnoAcc, BnoMag, BnoGyr };
+// Scalings of reference-hardware.md §2.3: LegacyScaling.hpp, shared with the session importer.
+using legacy::scaleRaw;
+using legacy::Sensor;
+using legacy::unitOf;
 
 struct StreamSpec {
     Sensor sensor;
@@ -317,45 +318,6 @@ constexpr StreamSpec kStreams[] = {
     {Sensor::BnoMag, streams::kBnoMag, "mag_bno", "mag_bno_gaus"},
     {Sensor::BnoGyr, streams::kBnoGyr, "giro_bno", "giro_bno_dps"},
 };
-
-double scaleRaw(Sensor s, LabScaling family, size_t axis, double raw) {
-    switch (s) {
-        case Sensor::LsmGyr:
-            return raw / 32768.0 * 1000.0;  // DPS_MAX_IMU
-        case Sensor::LsmAcc:
-            return raw / 32768.0 * 8.0;  // G_MAX_IMU
-        case Sensor::LisMag:
-            // MICRO_TESLA_MAX = 40 in com_jig_rimu.m, GAUSS_MAX_IMU = 4 in aquireIMU_BNO_4.m
-            return family == LabScaling::AquireBno4 ? raw / 32768.0 * 4.0 : raw / 32768.0 * 40.0;
-        case Sensor::BnoAcc:
-            return raw / 8192.0 * 8.0;  // G_MAX_BNO over 2^13
-        case Sensor::BnoGyr:
-            return raw / 32768.0 * 2000.0;  // DPS_MAX_BNO
-        case Sensor::BnoMag:
-            if (family == LabScaling::AquireBno4) {
-                // BNO055 full ranges 1300 µT (x, y) and 2500 µT (z), /100 to gauss
-                return axis < 2 ? raw / 8192.0 * 1300.0 / 100.0 : raw / 32768.0 * 2500.0 / 100.0;
-            }
-            return raw / 16384.0 * 40.0;
-    }
-    return raw;
-}
-
-const char* unitOf(Sensor s, LabScaling family) {
-    switch (s) {
-        case Sensor::LsmGyr:
-        case Sensor::BnoGyr:
-            return "deg/s";
-        case Sensor::LsmAcc:
-        case Sensor::BnoAcc:
-            return "g";
-        case Sensor::LisMag:
-            return family == LabScaling::AquireBno4 ? "gauss" : "gauss x10 (raw*40/32768)";
-        case Sensor::BnoMag:
-            return family == LabScaling::AquireBno4 ? "gauss (x,y raw*13/8192, z raw*25/32768)" : "raw/409.6";
-    }
-    return "";
-}
 
 const char* familyName(LabScaling f) {
     return f == LabScaling::AquireBno4 ? "aquireIMU_BNO_4 (LIS x4/32768, BNO mag 1300/2500)"
@@ -682,7 +644,7 @@ std::vector<double> readTemperature(const MatFile& f, size_t n, const std::strin
     if (raw) {
         out.resize(n);
         for (size_t k = 0; k < n; ++k) {
-            out[k] = (*raw)[k] * 0.0625 + 25.0;  // 16 LSB/°C, 0 at 25 °C; as the script computes it
+            out[k] = legacy::lsmTemperature((*raw)[k]);  // as the script computes it
         }
         if (scaled) {
             for (size_t k = 0; k < n; ++k) {
