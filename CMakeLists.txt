@@ -26,7 +26,11 @@ if(RIMU_BUILD_TESTS)
 endif()
 
 add_subdirectory(core)
+# The firmware of both boards: the jig's only on the AVR, the RIMU's on the Cortex-M presets and, with a host board
+# layer backed by simulated sensors, on the host.
+add_subdirectory(firmware)
 if(RIMU_BUILD_APP)
+  add_subdirectory(widgets)
   add_subdirectory(app)
 endif()
 if(RIMU_BUILD_BENCHMARKS)
