@@ -3,6 +3,7 @@
 
 #include "bench/OrientationFilter.hpp"
 #include "engine/Errors.hpp"
+#include "engine/eval/ScenarioInputs.hpp"
 #include "engine/io/Import.hpp"
 
 #include "rimu/core/fusion/FilterCommon.hpp"
@@ -26,59 +27,12 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kStandardGravity = 9.80665;  // m/s² per g, for filters whose thresholds are in m/s²
-/// The LSM6DS33 gyro gain every dissertation script applies (reference-method.md §5.1, §7.1).
-constexpr double kLsmGyroGain = 1.1692104;
 /// compare_orientation_v2's static window 200:350 (1-based, inclusive).
 constexpr size_t kStaticFirst = 199;
 constexpr size_t kStaticLast = 349;
 
 QString tr(const char* text) { return QCoreApplication::translate("rimu", text); }
 QString q(const std::string& s) { return QString::fromStdString(s); }
-
-/// Sensors a scenario reads.
-struct ScenarioUse {
-    bool lsmGyr = false, bnoGyr = false, lsmAcc = false, bnoAcc = false, lisMag = false, bnoMag = false;
-};
-
-ScenarioUse scenarioUse(uint8_t scenario) {
-    ScenarioUse u;
-    switch (scenario) {
-        case 1:
-            u.bnoAcc = u.bnoGyr = u.bnoMag = true;
-            break;
-        case 2:
-            u.lsmAcc = u.lsmGyr = u.lisMag = true;
-            break;
-        case 3:
-            u.bnoAcc = u.bnoGyr = u.lisMag = true;
-            break;
-        case 4:
-            u.lsmAcc = u.bnoGyr = u.lisMag = true;
-            break;
-        case 5:
-            u.bnoAcc = u.lsmGyr = u.lisMag = true;
-            break;
-        case 6:
-            u.lsmAcc = u.bnoAcc = u.lsmGyr = u.bnoGyr = u.bnoMag = true;
-            break;
-        case 7:
-            u.lsmAcc = u.bnoAcc = u.lsmGyr = u.bnoGyr = u.lisMag = true;
-            break;
-        default:
-            u.lsmAcc = u.bnoAcc = u.lsmGyr = u.bnoGyr = u.lisMag = u.bnoMag = true;
-            break;
-    }
-    return u;
-}
-
-/// Mean of v[first..last] as MATLAB's mean: the sum, then one division.
-Vec3 windowMean(const std::vector<Vec3>& v, pipeline::SampleWindow w) {
-    Vec3 s{0.0, 0.0, 0.0};
-    for (size_t k = w.first; k <= w.last && k < v.size(); ++k) {
-        s += v[k];
-    }
-    return s / static_cast<double>(w.size());
-}
 
 /// The dissertation's parameter sets (compare_orientation_v2.m, slow range; reference-method.md §11).
 const ParameterSet& dissertationParameters() {
@@ -219,36 +173,17 @@ JigEvaluation::JigEvaluation(const Recording& recording, const JigEvalOptions& o
 void JigEvaluation::prepareSensors(const Recording& rec) {
     const size_t n = rec.size();
     const uint8_t scenario = m_options.scenario;
-    const ScenarioUse use = scenarioUse(scenario);
-    struct Need {
-        bool used;
-        const char* key;
-        const char* variable;
-    };
-    const Need needs[] = {{use.lsmGyr, streams::kLsmGyr, "giro_imu"}, {use.bnoGyr, streams::kBnoGyr, "giro_bno"},
-                          {use.lsmAcc, streams::kLsmAcc, "acc_imu"},  {use.bnoAcc, streams::kBnoAcc, "acc_bno"},
-                          {use.lisMag, streams::kLisMag, "mag_imu"},  {use.bnoMag, streams::kBnoMag, "mag_bno"}};
-    for (const Need& need : needs) {
-        if (need.used && rec.stream(need.key) == nullptr) {
-            fail(tr("scenario %1 needs the %2 stream (variable '%3'), which the recording does not have")
-                     .arg(q(scenarioName(scenario)), q(need.key), q(need.variable))
-                     .toStdString());
-        }
-    }
+    const pipeline::ScenarioUse use = pipeline::scenarioUse(scenario);
+    const std::vector<pipeline::ScenarioStream> used = pipeline::scenarioStreams(rec, scenario);
     if (!m_fix.restWindow && n <= kStaticLast) {
         fail(tr("%1 samples: the dissertation's static window 200:350 needs at least 350").arg(n).toStdString());
     }
     if (n < 2) {
         fail(tr("too few samples to evaluate (%1)").arg(n).toStdString());
     }
-    auto values = [&](const char* key) -> std::vector<Vec3> {
-        const Stream3* s = rec.stream(key);
-        return s != nullptr ? s->values : std::vector<Vec3>{};
-    };
     m_valid.assign(n, 1);
-    for (const Need& need : needs) {
-        const Stream3* s = need.used ? rec.stream(need.key) : nullptr;
-        if (s != nullptr && !s->valid.empty()) {
+    for (const auto& [key, s] : used) {
+        if (!s->valid.empty()) {
             for (size_t k = 0; k < n; ++k) {
                 m_valid[k] = static_cast<uint8_t>(m_valid[k] & s->valid[k]);
             }
@@ -283,16 +218,8 @@ void JigEvaluation::prepareSensors(const Recording& rec) {
         }
     }
 
-    // 1. LSM gyro: (ω − mean over the static window)·1.1692104.
-    std::vector<Vec3> lsmGyr = values(streams::kLsmGyr);
-    if (!lsmGyr.empty()) {
-        const Vec3 bias = windowMean(lsmGyr, m_rest);
-        for (Vec3& w : lsmGyr) {
-            w = (w - bias) * kLsmGyroGain;
-        }
-    }
-    // 2. LIS ellipsoid calibration.
-    std::vector<Vec3> lis = values(streams::kLisMag);
+    // 2. LIS ellipsoid calibration: the file given, or the lab's next to the recording.
+    std::optional<MagCalibration> lisCal;
     if (use.lisMag) {
         std::string calPath = m_options.magCalibrationPath;
         if (calPath.empty()) {
@@ -312,79 +239,24 @@ void JigEvaluation::prepareSensors(const Recording& rec) {
                      .arg(q(scenarioName(scenario)))
                      .toStdString());
         }
-        const MagCalibration cal = loadMagCalibration(calPath);
-        for (Vec3& m : lis) {
-            m = cal.apply(m);
-        }
+        lisCal = loadMagCalibration(calPath);
         m_notes.push_back(tr("LIS3MDL calibration: %1").arg(q(calPath)).toStdString());
     }
-    const std::vector<Vec3> lsmAcc = values(streams::kLsmAcc);
-    const std::vector<Vec3> bnoAcc = values(streams::kBnoAcc);
-    const std::vector<Vec3> bnoMag = values(streams::kBnoMag);
-    const std::vector<Vec3> bnoGyr = values(streams::kBnoGyr);
-    const Stream3* accStream = rec.stream(use.lsmAcc ? streams::kLsmAcc : streams::kBnoAcc);
-    m_accInG = accStream != nullptr && accStream->unit == "g";
-
-    // 3. Sensor combination (gyros in rad/s for the core, back to °/s for the pipeline).
-    const double toRad = kPi / 180.0;
-    auto sampleAt = [&](size_t k) {
-        core::fusion::RedundantSample<double> s;
-        const Vec3 zero{0.0, 0.0, 0.0};
-        s.lsmGyr = lsmGyr.empty() ? zero : lsmGyr[k] * toRad;
-        s.bnoGyr = bnoGyr.empty() ? zero : bnoGyr[k] * toRad;
-        s.lsmAcc = lsmAcc.empty() ? zero : lsmAcc[k];
-        s.bnoAcc = bnoAcc.empty() ? zero : bnoAcc[k];
-        s.lisMag = lis.empty() ? zero : lis[k];
-        s.bnoMag = bnoMag.empty() ? zero : bnoMag[k];
-        return s;
-    };
-    m_gyrDps.resize(n);
-    m_acc.resize(n);
-    m_mag.resize(n);
+    // 1, 3, 4: gyro bias and gain, the scenario's combination, the static references.
+    pipeline::ScenarioInputs in = pipeline::combineScenarioSensors(rec, scenario, m_rest, m_valid,
+                                                                   lisCal ? &*lisCal : nullptr, !m_fix.excludeInvalid);
+    m_gyrDps = std::move(in.gyrDps);
+    m_acc = std::move(in.acc);
+    m_mag = std::move(in.mag);
+    m_bwDps = in.bwDps;
+    m_fn = in.fn;
+    m_mn = in.mn;
+    m_accInG = in.accInG;
     if (scenario == kInverseVarianceScenario) {
-        core::fusion::RestNoiseEstimator<double> est;
-        for (size_t k = m_rest.first; k <= m_rest.last; ++k) {
-            if (m_valid[k] != 0) {
-                est.add(sampleAt(k));
-            }
-        }
-        const auto weights = est.weights();
-        for (size_t k = 0; k < n; ++k) {
-            const auto in = core::fusion::combineInverseVariance(sampleAt(k), weights);
-            m_gyrDps[k] = in.gyr / toRad;
-            m_acc[k] = in.acc;
-            m_mag[k] = in.mag;
-        }
         m_notes.push_back(tr("inverse-variance weights learned over the static window (%1)")
                               .arg(q(windowText(m_rest)))
                               .toStdString());
-    } else {
-        core::fusion::SensorScenario sc = core::fusion::SensorScenario::MeanMeanMean;
-        core::fusion::scenarioFromNumber(scenario, sc);
-        for (size_t k = 0; k < n; ++k) {
-            if (!m_fix.excludeInvalid) {
-                // (a + b)/2 literally, also where a sensor reads zero (a resting BNO gyro, the invalid last sample)
-                const Vec3 g =
-                    use.lsmGyr && use.bnoGyr ? (lsmGyr[k] + bnoGyr[k]) / 2.0 : (use.lsmGyr ? lsmGyr[k] : bnoGyr[k]);
-                const Vec3 a =
-                    use.lsmAcc && use.bnoAcc ? (lsmAcc[k] + bnoAcc[k]) / 2.0 : (use.lsmAcc ? lsmAcc[k] : bnoAcc[k]);
-                const Vec3 m =
-                    use.lisMag && use.bnoMag ? (lis[k] + bnoMag[k]) / 2.0 : (use.lisMag ? lis[k] : bnoMag[k]);
-                m_gyrDps[k] = g;
-                m_acc[k] = a;
-                m_mag[k] = m;
-            } else {
-                const auto in = core::fusion::combineScenario(sc, sampleAt(k));
-                m_gyrDps[k] = in.gyr / toRad;
-                m_acc[k] = in.acc;
-                m_mag[k] = in.mag;
-            }
-        }
     }
-    // 4. Static references: gyro bias (°/s), gravity and field in the sensor frame (not normalised).
-    m_bwDps = windowMean(m_gyrDps, m_rest);
-    m_fn = windowMean(m_acc, m_rest);
-    m_mn = windowMean(m_mag, m_rest);
     if (rec.bnoQuat.size() == n) {
         m_bno = rec.bnoQuat;
         for (size_t k = 0; k < n; ++k) {

@@ -4,6 +4,7 @@
 #include "bench/OrientationFilter.hpp"
 #include "engine/Errors.hpp"
 #include "engine/ParallelFor.hpp"
+#include "engine/eval/ScenarioInputs.hpp"
 #include "engine/io/Import.hpp"
 
 #include "rimu/core/fusion/FilterCommon.hpp"
@@ -31,8 +32,6 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = 180.0 / kPi;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kStandardGravity = 9.80665;
-/// The LSM6DS33 gyro gain of every dissertation script (reference-method.md §5.1, §7.1).
-constexpr double kLsmGyroGain = 1.1692104;
 /// codeCompare_v2.m hard-codes Mahony's Kp in the call (its `Kp` variable, 1.720 for the mid range, is unused).
 constexpr double kHardCodedMahonyKp = 2.630;
 /// Samples 1-based 100:400 (bias, bw, fn, mn) and 500:700 (q0) of codeCompare_v2.m, 0-based.
@@ -46,51 +45,7 @@ QString q(const std::string& s) { return QString::fromStdString(s); }
     throw InputError(tr("%1: %2").arg(q(path), message).toStdString());
 }
 
-struct ScenarioUse {
-    bool lsmGyr = false, bnoGyr = false, lsmAcc = false, bnoAcc = false, lisMag = false, bnoMag = false;
-};
-
-ScenarioUse scenarioUse(uint8_t scenario) {
-    ScenarioUse u;
-    switch (scenario) {
-        case 1:
-            u.bnoAcc = u.bnoGyr = u.bnoMag = true;
-            break;
-        case 2:
-            u.lsmAcc = u.lsmGyr = u.lisMag = true;
-            break;
-        case 3:
-            u.bnoAcc = u.bnoGyr = u.lisMag = true;
-            break;
-        case 4:
-            u.lsmAcc = u.bnoGyr = u.lisMag = true;
-            break;
-        case 5:
-            u.bnoAcc = u.lsmGyr = u.lisMag = true;
-            break;
-        case 6:
-            u.lsmAcc = u.bnoAcc = u.lsmGyr = u.bnoGyr = u.bnoMag = true;
-            break;
-        case 7:
-            u.lsmAcc = u.bnoAcc = u.lsmGyr = u.bnoGyr = u.lisMag = true;
-            break;
-        default:  // 8 and the inverse-variance combination read every sensor
-            u.lsmAcc = u.bnoAcc = u.lsmGyr = u.bnoGyr = u.lisMag = u.bnoMag = true;
-            break;
-    }
-    return u;
-}
-
 bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-
-/// MATLAB's mean of v[w]: the sum, then one division.
-Vec3 windowMean(const std::vector<Vec3>& v, pipeline::SampleWindow w) {
-    Vec3 s{0.0, 0.0, 0.0};
-    for (size_t k = w.first; k <= w.last && k < v.size(); ++k) {
-        s += v[k];
-    }
-    return s / static_cast<double>(w.size());
-}
 
 std::string windowText(pipeline::SampleWindow w, double rateHz) {
     return tr("samples %1–%2 (%3–%4 s)")
@@ -364,35 +319,15 @@ void StaticFilterRun::prepare(const Recording& rec) {
         fail(tr("too few samples to analyse (%1)").arg(n).toStdString());
     }
     m_time = rec.time;
-    const ScenarioUse use = scenarioUse(scenario);
-    struct Need {
-        bool used;
-        const char* key;
-        const char* variable;
-    };
-    const Need needs[] = {{use.lsmGyr, streams::kLsmGyr, "giro_imu"}, {use.bnoGyr, streams::kBnoGyr, "giro_bno"},
-                          {use.lsmAcc, streams::kLsmAcc, "acc_imu"},  {use.bnoAcc, streams::kBnoAcc, "acc_bno"},
-                          {use.lisMag, streams::kLisMag, "mag_imu"},  {use.bnoMag, streams::kBnoMag, "mag_bno"}};
+    const pipeline::ScenarioUse use = pipeline::scenarioUse(scenario);
+    const std::vector<pipeline::ScenarioStream> used = pipeline::scenarioStreams(rec, scenario);
     m_valid.assign(n, 1);
-    for (const Need& need : needs) {
-        if (!need.used) {
-            continue;
-        }
-        const Stream3* s = rec.stream(need.key);
-        if (s == nullptr) {
-            fail(tr("scenario %1 needs the %2 stream (variable '%3'), which the recording does not have")
-                     .arg(q(scenarioName(scenario)), q(need.key), q(need.variable))
-                     .toStdString());
-        }
+    for (const auto& [key, s] : used) {
         for (size_t k = 0; k < n; ++k) {
             const bool ok = (s->valid.empty() || s->valid[k] != 0) && finite(s->values[k]);
             m_valid[k] = static_cast<uint8_t>(m_valid[k] != 0 && ok);
         }
     }
-    auto values = [&](const char* key) -> std::vector<Vec3> {
-        const Stream3* s = rec.stream(key);
-        return s != nullptr ? s->values : std::vector<Vec3>{};
-    };
 
     // Windows: codeCompare_v2's fixed samples, or the start of the first detected rest.
     if (diss) {
@@ -422,7 +357,7 @@ void StaticFilterRun::prepare(const Recording& rec) {
         // The detector takes the typical steady gyro mean for the bias, so a board turning at a constant rate can
         // pass for one at rest; the BNO055 delivers bias-compensated rates (≈ 0 ± 0.02 °/s at rest) to rule it out.
         if (const Stream3* bg = rec.stream(streams::kBnoGyr); bg != nullptr) {
-            const Vec3 rate = windowMean(bg->values, *w);
+            const Vec3 rate = pipeline::windowMean(bg->values, *w);
             if (rate.norm() > 1.0) {
                 fail(tr("no rest window found: the steadiest part (%1) turns at %2 °/s by the BNO055 gyroscope")
                          .arg(q(windowText(*w, m_rateHz)))
@@ -440,12 +375,11 @@ void StaticFilterRun::prepare(const Recording& rec) {
     }
 
     // A NaN in the bias window would spread through the bias into every sample.
-    for (const Need& need : needs) {
-        const Stream3* s = need.used ? rec.stream(need.key) : nullptr;
-        for (size_t k = m_bias.first; s != nullptr && k <= m_bias.last; ++k) {
+    for (const auto& [key, s] : used) {
+        for (size_t k = m_bias.first; k <= m_bias.last; ++k) {
             if (!finite(s->values[k])) {
                 fail(tr("non-finite %1 value at sample %2, inside the bias window %3")
-                         .arg(q(need.key))
+                         .arg(q(key))
                          .arg(k + 1)
                          .arg(q(windowText(m_bias, m_rateHz)))
                          .toStdString());
@@ -453,16 +387,8 @@ void StaticFilterRun::prepare(const Recording& rec) {
         }
     }
 
-    // 1. LSM gyro: (ω − mean over the bias window)·1.1692104.
-    std::vector<Vec3> lsmGyr = values(streams::kLsmGyr);
-    if (!lsmGyr.empty()) {
-        const Vec3 bias = windowMean(lsmGyr, m_bias);
-        for (Vec3& x : lsmGyr) {
-            x = (x - bias) * kLsmGyroGain;
-        }
-    }
-    // 2. LIS ellipsoid calibration.
-    std::vector<Vec3> lis = values(streams::kLisMag);
+    // 2. LIS ellipsoid calibration: given, or the lab's next to the recording.
+    std::optional<MagCalibration> lisCal;
     if (use.lisMag) {
         std::string calPath = m_options.magCalibrationPath;
         if (calPath.empty() && !m_options.magCalibration) {
@@ -486,70 +412,19 @@ void StaticFilterRun::prepare(const Recording& rec) {
                          .toStdString());
             }
         }
-        const MagCalibration cal = calPath.empty() ? *m_options.magCalibration : loadMagCalibration(calPath);
-        for (Vec3& x : lis) {
-            x = cal.apply(x);
-        }
+        lisCal = calPath.empty() ? *m_options.magCalibration : loadMagCalibration(calPath);
         m_notes.push_back(tr("LIS3MDL calibration: %1")
-                              .arg(calPath.empty() ? q(cal.source.empty() ? "given" : cal.source) : q(calPath))
+                              .arg(calPath.empty() ? q(lisCal->source.empty() ? "given" : lisCal->source) : q(calPath))
                               .toStdString());
     }
-    const std::vector<Vec3> lsmAcc = values(streams::kLsmAcc);
-    const std::vector<Vec3> bnoAcc = values(streams::kBnoAcc);
-    const std::vector<Vec3> bnoMag = values(streams::kBnoMag);
-    const std::vector<Vec3> bnoGyr = values(streams::kBnoGyr);
-    const Stream3* accStream = rec.stream(use.lsmAcc ? streams::kLsmAcc : streams::kBnoAcc);
-    m_accInG = accStream != nullptr && accStream->unit == "g";
-
-    // 3. Sensor combination.
-    const double toRad = kPi / 180.0;
-    auto sampleAt = [&](size_t k) {
-        core::fusion::RedundantSample<double> s;
-        const Vec3 zero{0.0, 0.0, 0.0};
-        s.lsmGyr = lsmGyr.empty() ? zero : lsmGyr[k] * toRad;
-        s.bnoGyr = bnoGyr.empty() ? zero : bnoGyr[k] * toRad;
-        s.lsmAcc = lsmAcc.empty() ? zero : lsmAcc[k];
-        s.bnoAcc = bnoAcc.empty() ? zero : bnoAcc[k];
-        s.lisMag = lis.empty() ? zero : lis[k];
-        s.bnoMag = bnoMag.empty() ? zero : bnoMag[k];
-        return s;
-    };
-    m_gyrDps.resize(n);
-    m_acc.resize(n);
-    m_mag.resize(n);
-    if (scenario == kInverseVarianceScenario) {
-        core::fusion::RestNoiseEstimator<double> est;
-        for (size_t k = m_bias.first; k <= m_bias.last; ++k) {
-            if (m_valid[k] != 0) {
-                est.add(sampleAt(k));
-            }
-        }
-        const auto weights = est.weights();
-        for (size_t k = 0; k < n; ++k) {
-            const auto in = core::fusion::combineInverseVariance(sampleAt(k), weights);
-            m_gyrDps[k] = in.gyr / toRad;
-            m_acc[k] = in.acc;
-            m_mag[k] = in.mag;
-        }
-    } else {
-        core::fusion::SensorScenario sc = core::fusion::SensorScenario::MeanMeanMean;
-        core::fusion::scenarioFromNumber(scenario, sc);
-        for (size_t k = 0; k < n; ++k) {
-            if (diss) {
-                // (a + b)/2 literally, as codeCompare_v2.m averages them
-                m_gyrDps[k] =
-                    use.lsmGyr && use.bnoGyr ? (lsmGyr[k] + bnoGyr[k]) / 2.0 : (use.lsmGyr ? lsmGyr[k] : bnoGyr[k]);
-                m_acc[k] =
-                    use.lsmAcc && use.bnoAcc ? (lsmAcc[k] + bnoAcc[k]) / 2.0 : (use.lsmAcc ? lsmAcc[k] : bnoAcc[k]);
-                m_mag[k] = use.lisMag && use.bnoMag ? (lis[k] + bnoMag[k]) / 2.0 : (use.lisMag ? lis[k] : bnoMag[k]);
-            } else {
-                const auto in = core::fusion::combineScenario(sc, sampleAt(k));
-                m_gyrDps[k] = in.gyr / toRad;
-                m_acc[k] = in.acc;
-                m_mag[k] = in.mag;
-            }
-        }
-    }
+    // 1, 3: gyro bias and gain, the scenario's combination (literal averages as codeCompare_v2.m in the
+    // dissertation profile).
+    pipeline::ScenarioInputs in =
+        pipeline::combineScenarioSensors(rec, scenario, m_bias, m_valid, lisCal ? &*lisCal : nullptr, diss);
+    m_gyrDps = std::move(in.gyrDps);
+    m_acc = std::move(in.acc);
+    m_mag = std::move(in.mag);
+    m_accInG = in.accInG;
     for (size_t k = 0; k < n; ++k) {
         const bool ok = finite(m_gyrDps[k]) && !core::fusion::isMissing(m_acc[k]) && !core::fusion::isMissing(m_mag[k]);
         m_valid[k] = static_cast<uint8_t>(m_valid[k] != 0 && ok);
@@ -563,9 +438,9 @@ void StaticFilterRun::prepare(const Recording& rec) {
                      .toStdString());
         }
     }
-    m_bwDps = windowMean(m_gyrDps, m_bias);
-    m_fn = windowMean(m_acc, m_bias);
-    m_mn = windowMean(m_mag, m_bias);
+    m_bwDps = in.bwDps;
+    m_fn = in.fn;
+    m_mn = in.mn;
     if (rec.bnoQuat.size() == n) {
         m_bno = rec.bnoQuat;
         if (!diss) {

@@ -5,6 +5,8 @@ target_sources(rimu_engine PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/../io/LabMatImporter.cpp
   ${CMAKE_CURRENT_LIST_DIR}/JigPipeline.hpp
   ${CMAKE_CURRENT_LIST_DIR}/JigPipeline.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/ScenarioInputs.hpp
+  ${CMAKE_CURRENT_LIST_DIR}/ScenarioInputs.cpp
   ${CMAKE_CURRENT_LIST_DIR}/JigEvaluation.hpp
   ${CMAKE_CURRENT_LIST_DIR}/JigEvaluation.cpp
   ${CMAKE_CURRENT_LIST_DIR}/StaticAnalyses.hpp
