@@ -26,7 +26,6 @@ namespace rimu::engine {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kStandardGravity = 9.80665;  // m/s² per g, for filters whose thresholds are in m/s²
 /// compare_orientation_v2's static window 200:350 (1-based, inclusive).
 constexpr size_t kStaticFirst = 199;
 constexpr size_t kStaticLast = 349;
@@ -55,18 +54,7 @@ const ParameterSet& dissertationParameters() {
     return p;
 }
 
-bool isDissertationFilter(const std::string& f) { return f == "madgwick" || f == "mahony" || f == "cf" || f == "mekf"; }
-
-/// First sample whose acc or mag would make the MATLAB wrappers' normalisation NaN (a zero or non-finite vector);
-/// the NaN then propagates through every later sample of Madgwick, Mahony and the MEKF.
-size_t firstMatlabNan(const std::vector<Vec3>& acc, const std::vector<Vec3>& mag) {
-    for (size_t k = 0; k < acc.size(); ++k) {
-        if (core::fusion::isMissing(acc[k]) || core::fusion::isMissing(mag[k])) {
-            return k;
-        }
-    }
-    return acc.size();
-}
+using pipeline::isDissertationFilter;
 
 std::string windowText(pipeline::SampleWindow w) {
     return tr("samples %1–%2").arg(w.first + 1).arg(w.last + 1).toStdString();
@@ -243,15 +231,8 @@ void JigEvaluation::prepareSensors(const Recording& rec) {
         m_notes.push_back(tr("LIS3MDL calibration: %1").arg(q(calPath)).toStdString());
     }
     // 1, 3, 4: gyro bias and gain, the scenario's combination, the static references.
-    pipeline::ScenarioInputs in = pipeline::combineScenarioSensors(rec, scenario, m_rest, m_valid,
-                                                                   lisCal ? &*lisCal : nullptr, !m_fix.excludeInvalid);
-    m_gyrDps = std::move(in.gyrDps);
-    m_acc = std::move(in.acc);
-    m_mag = std::move(in.mag);
-    m_bwDps = in.bwDps;
-    m_fn = in.fn;
-    m_mn = in.mn;
-    m_accInG = in.accInG;
+    m_in = pipeline::combineScenarioSensors(rec, scenario, m_rest, m_valid, lisCal ? &*lisCal : nullptr,
+                                            !m_fix.excludeInvalid);
     if (scenario == kInverseVarianceScenario) {
         m_notes.push_back(tr("inverse-variance weights learned over the static window (%1)")
                               .arg(q(windowText(m_rest)))
@@ -356,9 +337,9 @@ void JigEvaluation::prepareJig(const Recording& rec) {
     std::vector<double> imuTime = rec.time;
     if (m_fix.estimateImuClock) {
         const std::vector<double> jigRate = pipeline::jigRateMagnitude(t, base, top);
-        std::vector<double> gyroRate(m_gyrDps.size());
+        std::vector<double> gyroRate(m_in.gyrDps.size());
         for (size_t k = 0; k < gyroRate.size(); ++k) {
-            gyroRate[k] = (m_gyrDps[k] - m_bwDps).norm();
+            gyroRate[k] = (m_in.gyrDps[k] - m_in.bwDps).norm();
         }
         constexpr double lo = 0.99;
         constexpr double hi = 1.01;
@@ -488,79 +469,15 @@ Quat JigEvaluation::initialQuaternion(const std::string& filter, core::EarthFram
             return Quat{-0.8010, 0.0010, -0.0172, 0.5984};
         }
     }
-    const Quat nwu = core::fusion::initialQuaternionFromAccMag(m_fn, m_mn);
+    const Quat nwu = core::fusion::initialQuaternionFromAccMag(m_in.fn, m_in.mn);
     return core::fusion::frameChange<double>(core::EarthFrame::Nwu, frame) * nwu;
 }
 
-std::vector<Quat> JigEvaluation::runMekf(const ParameterSet& params) const {
-    core::fusion::MekfParams<double> p;
-    p.rAcc = params.at("mekf.r_acc");
-    p.rMag = params.at("mekf.r_mag");
-    p.p0Att = params.at("mekf.p0_att");
-    p.p0Bias = params.at("mekf.p0_bias");
-    p.ng = params.at("mekf.ng");
-    p.ngb = params.at("mekf.ngb");
-    p.faithful = params.at("mekf.faithful") != 0.0;
-    // Gyro_lib_quat(P0, bw·π/180, gyro·π/180/fs, ng, ngb, acc, mag, fn, mn, 1/fs, R, q0): the static means as
-    // references, so the reference frame is the sensor frame at rest.
-    p.fn = m_fn;
-    p.mn = m_mn;
-    p.bw = m_bwDps * (kPi / 180.0);
-    // The rest orientation is the identity in the reference frame of the static means.
-    p.qInit = m_fix.restWindow ? Quat::identity() : Quat{-1.0, -0.0002, 0.0001, 0.0020};
-    core::fusion::Mekf<double> f(p);
-    const double dt = 1.0 / m_rateHz;
-    const size_t n = size();
-    std::vector<Quat> out(n);
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    for (size_t k = 0; k < n; ++k) {
-        const bool skip = m_fix.excludeInvalid && m_valid[k] == 0;
-        const Vec3 g = skip ? Vec3{nan, nan, nan} : m_gyrDps[k] * (kPi / 180.0);
-        f.update(g, m_acc[k], m_mag[k], dt);
-        out[k] = f.quaternion();
-    }
-    if (!m_fix.excludeInvalid) {
-        // NaN rows (from the zero sample on) are replaced by [1 0 0 0] before the conjugation.
-        for (size_t k = firstMatlabNan(m_acc, m_mag); k < n; ++k) {
-            out[k] = Quat::identity();
-        }
-    }
-    for (Quat& x : out) {
-        x = x.conjugate();
-    }
-    return out;
-}
-
-std::vector<Quat> JigEvaluation::runRegistryFilter(const std::string& filter, const ParameterSet& params) const {
-    auto f = bench::createFilter(filter);
-    for (const auto& [name, value] : params) {
-        if (!f->setParameter(name, value)) {
-            fail(tr("parameter %1 = %2 is out of range").arg(q(name)).arg(value).toStdString());
-        }
-    }
-    f->reset(initialQuaternion(filter, f->frame()));
-    const double dt = 1.0 / m_rateHz;
-    // Filters beyond the dissertation's may use acceleration thresholds in m/s².
-    const double accScale = !isDissertationFilter(filter) && m_accInG ? kStandardGravity : 1.0;
-    const size_t n = size();
-    std::vector<Quat> out(n);
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    for (size_t k = 0; k < n; ++k) {
-        const Vec3 d = m_gyrDps[k] - m_bwDps;
-        // CF_iNemo: ((ω − off)/180)·π; the x-io wrappers: (ω − off)·(π/180)
-        Vec3 g = filter == "cf" ? d / 180.0 * kPi : d * (kPi / 180.0);
-        if (m_fix.excludeInvalid && m_valid[k] == 0) {
-            g = Vec3{nan, nan, nan};
-        }
-        f->update(g, m_acc[k] * accScale, m_mag[k], dt);
-        out[k] = f->quaternion();
-    }
-    if (!m_fix.excludeInvalid && (filter == "madgwick" || filter == "mahony")) {
-        for (size_t k = firstMatlabNan(m_acc, m_mag); k < n; ++k) {
-            out[k] = Quat{nan, nan, nan, nan};
-        }
-    }
-    return out;
+pipeline::FilterRunRules JigEvaluation::runRules() const {
+    pipeline::FilterRunRules r;
+    r.rateHz = m_rateHz;
+    r.matlabQuirks = !m_fix.excludeInvalid;
+    return r;
 }
 
 std::vector<Quat> JigEvaluation::runFilter(const std::string& filter, const ParameterSet& params) const {
@@ -571,9 +488,18 @@ std::vector<Quat> JigEvaluation::runFilter(const std::string& filter, const Para
         return m_bno;
     }
     if (filter == "mekf") {
-        return runMekf(params);
+        // The rest orientation is the identity in the reference frame of the static means.
+        const Quat qInit = m_fix.restWindow ? Quat::identity() : Quat{-1.0, -0.0002, 0.0001, 0.0020};
+        return pipeline::runMekf(m_in, m_valid, params, qInit, runRules());
     }
-    return runRegistryFilter(filter, params);
+    auto f = bench::createFilter(filter);
+    for (const auto& [name, value] : params) {
+        if (!f->setParameter(name, value)) {
+            fail(tr("parameter %1 = %2 is out of range").arg(q(name)).arg(value).toStdString());
+        }
+    }
+    f->reset(initialQuaternion(filter, f->frame()));
+    return pipeline::runRegistryFilter(*f, filter, m_in, m_valid, runRules());
 }
 
 FilterEvaluation JigEvaluation::score(const std::vector<Quat>& qs, bool isBno, bool keepErrors) const {

@@ -13,6 +13,7 @@
 #include "engine/Calibration.hpp"
 #include "engine/Recording.hpp"
 #include "engine/eval/JigPipeline.hpp"
+#include "engine/eval/ScenarioInputs.hpp"
 
 #include "rimu/core/conventions.hpp"
 
@@ -165,38 +166,35 @@ public:
     /// @brief The jig's 'ZXY' angles at the IMU sample times, rad.
     const std::vector<Vec3>& jigEuler() const { return m_jigEuler; }
     /// @brief Gyroscope input of the scenario per sample, °/s (the LSM6DS33 with its gain and static bias applied).
-    const std::vector<Vec3>& gyroDps() const { return m_gyrDps; }
+    const std::vector<Vec3>& gyroDps() const { return m_in.gyrDps; }
     /// @brief Accelerometer input of the scenario per sample, in the recording's unit (g for the lab files).
-    const std::vector<Vec3>& acc() const { return m_acc; }
+    const std::vector<Vec3>& acc() const { return m_in.acc; }
     /// @brief Magnetometer input of the scenario per sample (the LIS3MDL after its ellipsoid calibration).
-    const std::vector<Vec3>& mag() const { return m_mag; }
+    const std::vector<Vec3>& mag() const { return m_in.mag; }
     /// @brief Static gyro mean bw over the rest window, °/s (subtracted by the filters).
-    Vec3 gyroBiasDps() const { return m_bwDps; }
+    Vec3 gyroBiasDps() const { return m_in.bwDps; }
     /// @brief Mean accelerometer input over the rest window (the MEKF's fn, not normalised).
-    Vec3 gravityReference() const { return m_fn; }
+    Vec3 gravityReference() const { return m_in.fn; }
     /// @brief Mean magnetometer input over the rest window (the MEKF's mn, not normalised).
-    Vec3 fieldReference() const { return m_mn; }
+    Vec3 fieldReference() const { return m_in.mn; }
     /// @brief Number of IMU samples.
-    size_t size() const { return m_gyrDps.size(); }
+    size_t size() const { return m_in.gyrDps.size(); }
 
 private:
     void prepareSensors(const Recording& rec);
     void prepareJig(const Recording& rec);
     Quat initialQuaternion(const std::string& filter, core::EarthFrame frame) const;
-    std::vector<Quat> runMekf(const ParameterSet& params) const;
-    std::vector<Quat> runRegistryFilter(const std::string& filter, const ParameterSet& params) const;
+    pipeline::FilterRunRules runRules() const;
     [[noreturn]] void fail(const std::string& message) const;
 
     JigEvalOptions m_options;
     ProfileFixes m_fix;
     std::string m_path;
     double m_rateHz = 100.0;
-    bool m_accInG = true;
-    std::vector<Vec3> m_gyrDps, m_acc, m_mag;
-    std::vector<uint8_t> m_valid;  ///< 1 = every sensor of the sample valid
-    std::vector<Quat> m_bno;       ///< BNO055 quaternion (NaN where invalid), empty if absent
+    pipeline::ScenarioInputs m_in;  ///< combined sensors and static references
+    std::vector<uint8_t> m_valid;   ///< 1 = every sensor of the sample valid
+    std::vector<Quat> m_bno;        ///< BNO055 quaternion (NaN where invalid), empty if absent
     pipeline::SampleWindow m_rest{199, 349};
-    Vec3 m_bwDps{0.0, 0.0, 0.0}, m_fn{0.0, 0.0, 1.0}, m_mn{1.0, 0.0, 0.0};
     std::vector<Vec3> m_jigEuler;
     double m_clockScale = 1.0;
     std::optional<pipeline::ReferenceCorrelator> m_yawCorrelator;  ///< the dissertation's xcorr against the jig yaw

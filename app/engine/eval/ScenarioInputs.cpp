@@ -1,18 +1,25 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "engine/eval/ScenarioInputs.hpp"
 
+#include "bench/OrientationFilter.hpp"
 #include "engine/Errors.hpp"
 #include "engine/eval/JigEvaluation.hpp"
 
+#include "rimu/core/fusion/Mekf.hpp"
 #include "rimu/core/fusion/SensorScenario.hpp"
 
 #include <QCoreApplication>
 #include <QString>
 
+#include <cmath>
+#include <limits>
+
 namespace rimu::engine::pipeline {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kStandardGravity = 9.80665;  // m/s² per g, for filters whose thresholds are in m/s²
 
 QString tr(const char* text) { return QCoreApplication::translate("rimu", text); }
 QString q(const std::string& s) { return QString::fromStdString(s); }
@@ -22,7 +29,25 @@ std::vector<Vec3> valuesOf(const Recording& rec, const char* key) {
     return s != nullptr ? s->values : std::vector<Vec3>{};
 }
 
+bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+/// First sample whose acc or mag (or, by the rules, gyro) makes the MATLAB wrappers' normalisation NaN; the NaN
+/// then propagates through every later sample of Madgwick, Mahony and the MEKF.
+size_t firstMatlabNan(const ScenarioInputs& in, const FilterRunRules& rules) {
+    for (size_t k = 0; k < in.acc.size(); ++k) {
+        if (core::fusion::isMissing(in.acc[k]) || core::fusion::isMissing(in.mag[k]) ||
+            (rules.nanGyroStartsMatlabNan && !finite(in.gyrDps[k]))) {
+            return k;
+        }
+    }
+    return in.acc.size();
+}
+
 }  // namespace
+
+bool isDissertationFilter(const std::string& name) {
+    return name == "madgwick" || name == "mahony" || name == "cf" || name == "mekf";
+}
 
 ScenarioUse scenarioUse(uint8_t scenario) {
     ScenarioUse u;
@@ -174,6 +199,69 @@ ScenarioInputs combineScenarioSensors(const Recording& rec, uint8_t scenario, Sa
     out.bwDps = windowMean(out.gyrDps, window);
     out.fn = windowMean(out.acc, window);
     out.mn = windowMean(out.mag, window);
+    return out;
+}
+
+std::vector<Quat> runMekf(const ScenarioInputs& in, const std::vector<uint8_t>& valid,
+                          const std::map<std::string, double>& params, const Quat& qInit, const FilterRunRules& rules) {
+    core::fusion::MekfParams<double> p;
+    p.rAcc = params.at("mekf.r_acc");
+    p.rMag = params.at("mekf.r_mag");
+    p.p0Att = params.at("mekf.p0_att");
+    p.p0Bias = params.at("mekf.p0_bias");
+    p.ng = params.at("mekf.ng");
+    p.ngb = params.at("mekf.ngb");
+    p.faithful = params.at("mekf.faithful") != 0.0;
+    // Gyro_lib_quat(P0, bw·π/180, gyro·π/180/fs, ng, ngb, acc, mag, fn, mn, 1/fs, R, q0): the static means as
+    // references, so the reference frame is the sensor frame at rest.
+    p.fn = in.fn;
+    p.mn = in.mn;
+    p.bw = in.bwDps * (kPi / 180.0);
+    p.qInit = qInit;
+    core::fusion::Mekf<double> f(p);
+    const double dt = 1.0 / rules.rateHz;
+    const size_t n = in.gyrDps.size();
+    std::vector<Quat> out(n);
+    for (size_t k = 0; k < n; ++k) {
+        const bool skip = !rules.matlabQuirks && valid[k] == 0;
+        const Vec3 g = skip ? Vec3{kNaN, kNaN, kNaN} : in.gyrDps[k] * (kPi / 180.0);
+        f.update(g, in.acc[k], in.mag[k], dt);
+        out[k] = f.quaternion();
+    }
+    if (rules.matlabQuirks) {
+        // NaN rows (from the first zero or non-finite sample on) are replaced by [1 0 0 0] before the conjugation.
+        for (size_t k = firstMatlabNan(in, rules); k < n; ++k) {
+            out[k] = Quat::identity();
+        }
+    }
+    for (Quat& x : out) {
+        x = x.conjugate();
+    }
+    return out;
+}
+
+std::vector<Quat> runRegistryFilter(bench::OrientationFilter& filter, const std::string& name, const ScenarioInputs& in,
+                                    const std::vector<uint8_t>& valid, const FilterRunRules& rules) {
+    const double dt = 1.0 / rules.rateHz;
+    // Filters beyond the dissertation's may use acceleration thresholds in m/s².
+    const double accScale = !isDissertationFilter(name) && in.accInG ? kStandardGravity : 1.0;
+    const size_t n = in.gyrDps.size();
+    std::vector<Quat> out(n);
+    for (size_t k = 0; k < n; ++k) {
+        const Vec3 d = in.gyrDps[k] - in.bwDps;
+        // CF_iNemo: ((ω − off)/180)·π; the x-io wrappers: (ω − off)·(π/180)
+        Vec3 g = name == "cf" ? d / 180.0 * kPi : d * (kPi / 180.0);
+        if (!rules.matlabQuirks && valid[k] == 0) {
+            g = Vec3{kNaN, kNaN, kNaN};
+        }
+        filter.update(g, in.acc[k] * accScale, in.mag[k], dt);
+        out[k] = filter.quaternion();
+    }
+    if (rules.matlabQuirks && (name == "madgwick" || name == "mahony")) {
+        for (size_t k = firstMatlabNan(in, rules); k < n; ++k) {
+            out[k] = Quat{kNaN, kNaN, kNaN, kNaN};
+        }
+    }
     return out;
 }
 

@@ -9,7 +9,13 @@
 #include "engine/eval/JigPipeline.hpp"
 
 #include <cstdint>
+#include <map>
+#include <string>
 #include <vector>
+
+namespace rimu::bench {
+class OrientationFilter;
+}
 
 namespace rimu::engine::pipeline {
 
@@ -56,5 +62,27 @@ struct ScenarioInputs {
 ScenarioInputs combineScenarioSensors(const Recording& rec, uint8_t scenario, SampleWindow window,
                                       const std::vector<uint8_t>& valid, const MagCalibration* lisCal,
                                       bool literalAverage);
+
+/// @brief How a filter run treats invalid samples.
+struct FilterRunRules {
+    double rateHz = 100.0;  ///< sample rate, Hz
+    /// The dissertation's scripts: every sample fed as recorded, and the MATLAB wrappers' NaN (from the first zero
+    /// acc or mag on) reproduced. Otherwise invalid samples reach the filters as NaN gyro rates (skipped).
+    bool matlabQuirks = false;
+    bool nanGyroStartsMatlabNan = false;  ///< with matlabQuirks: a non-finite gyro also starts the NaN rows
+};
+
+/// @brief The MEKF (Gyro_lib_quat) over the inputs, conjugated to the convention of the other filters.
+/// @param params mekf.* parameters @param qInit its initial quaternion
+std::vector<Quat> runMekf(const ScenarioInputs& in, const std::vector<uint8_t>& valid,
+                          const std::map<std::string, double>& params, const Quat& qInit, const FilterRunRules& rules);
+
+/// @brief A filter of the registry over the inputs (already parametrised and reset), gyro bias-compensated with
+/// the static bias as the dissertation's wrappers do.
+std::vector<Quat> runRegistryFilter(bench::OrientationFilter& filter, const std::string& name, const ScenarioInputs& in,
+                                    const std::vector<uint8_t>& valid, const FilterRunRules& rules);
+
+/// @brief Whether `name` is one of the dissertation's four filters (they take the acceleration in g).
+bool isDissertationFilter(const std::string& name);
 
 }  // namespace rimu::engine::pipeline

@@ -31,7 +31,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = 180.0 / kPi;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kStandardGravity = 9.80665;
 /// codeCompare_v2.m hard-codes Mahony's Kp in the call (its `Kp` variable, 1.720 for the mid range, is unused).
 constexpr double kHardCodedMahonyKp = 2.630;
 /// Samples 1-based 100:400 (bias, bw, fn, mn) and 500:700 (q0) of codeCompare_v2.m, 0-based.
@@ -56,18 +55,7 @@ std::string windowText(pipeline::SampleWindow w, double rateHz) {
         .toStdString();
 }
 
-bool isDissertationFilter(const std::string& f) { return f == "madgwick" || f == "mahony" || f == "cf" || f == "mekf"; }
-
-/// First sample at which the MATLAB wrappers' normalisation (or a NaN gyro) makes Madgwick, Mahony and the MEKF NaN
-/// for the rest of the run.
-size_t firstMatlabNan(const std::vector<Vec3>& gyr, const std::vector<Vec3>& acc, const std::vector<Vec3>& mag) {
-    for (size_t k = 0; k < acc.size(); ++k) {
-        if (core::fusion::isMissing(acc[k]) || core::fusion::isMissing(mag[k]) || !finite(gyr[k])) {
-            return k;
-        }
-    }
-    return acc.size();
-}
+using pipeline::isDissertationFilter;
 
 /// First index with time[i] ≥ t.
 size_t indexAtOrAfter(const std::vector<double>& time, double t) {
@@ -419,28 +407,21 @@ void StaticFilterRun::prepare(const Recording& rec) {
     }
     // 1, 3: gyro bias and gain, the scenario's combination (literal averages as codeCompare_v2.m in the
     // dissertation profile).
-    pipeline::ScenarioInputs in =
-        pipeline::combineScenarioSensors(rec, scenario, m_bias, m_valid, lisCal ? &*lisCal : nullptr, diss);
-    m_gyrDps = std::move(in.gyrDps);
-    m_acc = std::move(in.acc);
-    m_mag = std::move(in.mag);
-    m_accInG = in.accInG;
+    m_in = pipeline::combineScenarioSensors(rec, scenario, m_bias, m_valid, lisCal ? &*lisCal : nullptr, diss);
     for (size_t k = 0; k < n; ++k) {
-        const bool ok = finite(m_gyrDps[k]) && !core::fusion::isMissing(m_acc[k]) && !core::fusion::isMissing(m_mag[k]);
+        const bool ok =
+            finite(m_in.gyrDps[k]) && !core::fusion::isMissing(m_in.acc[k]) && !core::fusion::isMissing(m_in.mag[k]);
         m_valid[k] = static_cast<uint8_t>(m_valid[k] != 0 && ok);
     }
     // 4. Static references: bw (°/s), fn and mn (not normalised).
     for (size_t k = m_bias.first; k <= m_bias.last; ++k) {
-        if (!finite(m_gyrDps[k]) || !finite(m_acc[k]) || !finite(m_mag[k])) {
+        if (!finite(m_in.gyrDps[k]) || !finite(m_in.acc[k]) || !finite(m_in.mag[k])) {
             fail(tr("non-finite sensor values at sample %1, inside the bias window %2")
                      .arg(k + 1)
                      .arg(q(windowText(m_bias, m_rateHz)))
                      .toStdString());
         }
     }
-    m_bwDps = in.bwDps;
-    m_fn = in.fn;
-    m_mn = in.mn;
     if (rec.bnoQuat.size() == n) {
         m_bno = rec.bnoQuat;
         if (!diss) {
@@ -511,76 +492,16 @@ Quat StaticFilterRun::initialQuaternion(const std::string& filter, core::EarthFr
             }
         }
     }
-    const Quat nwu = core::fusion::initialQuaternionFromAccMag(m_fn, m_mn);
+    const Quat nwu = core::fusion::initialQuaternionFromAccMag(m_in.fn, m_in.mn);
     return core::fusion::frameChange<double>(core::EarthFrame::Nwu, frame) * nwu;
 }
 
-std::vector<Quat> StaticFilterRun::runMekf(const ParameterSet& params) const {
-    core::fusion::MekfParams<double> p;
-    p.rAcc = params.at("mekf.r_acc");
-    p.rMag = params.at("mekf.r_mag");
-    p.p0Att = params.at("mekf.p0_att");
-    p.p0Bias = params.at("mekf.p0_bias");
-    p.ng = params.at("mekf.ng");
-    p.ngb = params.at("mekf.ngb");
-    p.faithful = params.at("mekf.faithful") != 0.0;
-    // Gyro_lib_quat(P, bw·π/180, gyro·π/180/fs, ng, ngb, acc, mag, fn, mn, 1/fs, R, [1 0 0 0]): the references are the
-    // static means, so the rest orientation is the identity in both profiles.
-    p.fn = m_fn;
-    p.mn = m_mn;
-    p.bw = m_bwDps * (kPi / 180.0);
-    p.qInit = Quat::identity();
-    core::fusion::Mekf<double> f(p);
-    const bool diss = m_options.profile == EvalProfile::Dissertation;
-    const double dt = 1.0 / m_rateHz;
-    const size_t n = size();
-    std::vector<Quat> out(n);
-    for (size_t k = 0; k < n; ++k) {
-        const Vec3 g = !diss && m_valid[k] == 0 ? Vec3{kNaN, kNaN, kNaN} : m_gyrDps[k] * (kPi / 180.0);
-        f.update(g, m_acc[k], m_mag[k], dt);
-        out[k] = f.quaternion();
-    }
-    if (diss) {
-        // NaN rows (from the first zero or non-finite sample on) are replaced by [1 0 0 0] before the conjugation.
-        for (size_t k = firstMatlabNan(m_gyrDps, m_acc, m_mag); k < n; ++k) {
-            out[k] = Quat::identity();
-        }
-    }
-    for (Quat& x : out) {
-        x = x.conjugate();
-    }
-    return out;
-}
-
-std::vector<Quat> StaticFilterRun::runRegistryFilter(const std::string& filter, const ParameterSet& params) const {
-    auto f = bench::createFilter(filter);
-    for (const auto& [name, value] : params) {
-        if (!f->setParameter(name, value)) {
-            fail(tr("parameter %1 = %2 is out of range").arg(q(name)).arg(value).toStdString());
-        }
-    }
-    f->reset(initialQuaternion(filter, f->frame()));
-    const bool diss = m_options.profile == EvalProfile::Dissertation;
-    const double dt = 1.0 / m_rateHz;
-    const double accScale = !isDissertationFilter(filter) && m_accInG ? kStandardGravity : 1.0;
-    const size_t n = size();
-    std::vector<Quat> out(n);
-    for (size_t k = 0; k < n; ++k) {
-        const Vec3 d = m_gyrDps[k] - m_bwDps;
-        // CF_iNemo: ((ω − off)/180)·π; the x-io wrappers: (ω − off)·(π/180)
-        Vec3 g = filter == "cf" ? d / 180.0 * kPi : d * (kPi / 180.0);
-        if (!diss && m_valid[k] == 0) {
-            g = Vec3{kNaN, kNaN, kNaN};
-        }
-        f->update(g, m_acc[k] * accScale, m_mag[k], dt);
-        out[k] = f->quaternion();
-    }
-    if (diss && (filter == "madgwick" || filter == "mahony")) {
-        for (size_t k = firstMatlabNan(m_gyrDps, m_acc, m_mag); k < n; ++k) {
-            out[k] = Quat{kNaN, kNaN, kNaN, kNaN};
-        }
-    }
-    return out;
+pipeline::FilterRunRules StaticFilterRun::runRules() const {
+    pipeline::FilterRunRules r;
+    r.rateHz = m_rateHz;
+    r.matlabQuirks = m_options.profile == EvalProfile::Dissertation;
+    r.nanGyroStartsMatlabNan = true;
+    return r;
 }
 
 std::vector<Quat> StaticFilterRun::run(const std::string& filter, const ParameterSet& params) const {
@@ -597,9 +518,17 @@ std::vector<Quat> StaticFilterRun::run(const std::string& filter, const Paramete
                 fail(tr("parameter %1 = %2 is out of range").arg(q(name)).arg(value).toStdString());
             }
         }
-        return runMekf(params);
+        // Gyro_lib_quat(..., [1 0 0 0]): the rest orientation is the identity in both profiles.
+        return pipeline::runMekf(m_in, m_valid, params, Quat::identity(), runRules());
     }
-    return runRegistryFilter(filter, params);
+    auto f = bench::createFilter(filter);
+    for (const auto& [name, value] : params) {
+        if (!f->setParameter(name, value)) {
+            fail(tr("parameter %1 = %2 is out of range").arg(q(name)).arg(value).toStdString());
+        }
+    }
+    f->reset(initialQuaternion(filter, f->frame()));
+    return pipeline::runRegistryFilter(*f, filter, m_in, m_valid, runRules());
 }
 
 Quat StaticFilterRun::initialOrientation(const std::vector<Quat>& qs) const {

@@ -19,6 +19,7 @@
 #include "engine/Recording.hpp"
 #include "engine/eval/JigEvaluation.hpp"
 #include "engine/eval/JigPipeline.hpp"
+#include "engine/eval/ScenarioInputs.hpp"
 
 #include <cstdint>
 #include <optional>
@@ -109,9 +110,9 @@ public:
     /// @brief Inputs used (calibration source, windows, quirks), one sentence each.
     const std::vector<std::string>& notes() const { return m_notes; }
     /// @brief The scenario's gyroscope per sample, °/s (LSM6DS33 gain and bias applied; bw not yet removed).
-    const std::vector<Vec3>& gyroDps() const { return m_gyrDps; }
+    const std::vector<Vec3>& gyroDps() const { return m_in.gyrDps; }
     /// @brief Static gyro mean bw over the bias window, °/s.
-    Vec3 gyroBiasDps() const { return m_bwDps; }
+    Vec3 gyroBiasDps() const { return m_in.bwDps; }
     /// @brief 1 where every sensor of the sample is valid and finite.
     const std::vector<uint8_t>& valid() const { return m_valid; }
     /// @brief IMU sample times, s.
@@ -129,21 +130,18 @@ private:
     [[noreturn]] void fail(const std::string& message) const;
     void prepare(const Recording& rec);
     Quat initialQuaternion(const std::string& filter, core::EarthFrame frame) const;
-    std::vector<Quat> runMekf(const ParameterSet& params) const;
-    std::vector<Quat> runRegistryFilter(const std::string& filter, const ParameterSet& params) const;
+    pipeline::FilterRunRules runRules() const;
 
     StaticAnalysisOptions m_options;
     StaticScript m_script;
     std::string m_path;
     double m_rateHz = 100.0;
-    bool m_accInG = true;
     std::vector<double> m_time;
-    std::vector<Vec3> m_gyrDps, m_acc, m_mag;
+    pipeline::ScenarioInputs m_in;  ///< combined sensors and static references
     std::vector<uint8_t> m_valid;
     std::vector<Quat> m_bno;
     pipeline::SampleWindow m_bias{99, 399};
     pipeline::SampleWindow m_q0{499, 699};
-    Vec3 m_bwDps{0.0, 0.0, 0.0}, m_fn{0.0, 0.0, 1.0}, m_mn{1.0, 0.0, 0.0};
     std::vector<std::string> m_filters;
     std::vector<std::string> m_notes;
 };
