@@ -38,8 +38,6 @@ QString qs(const std::string& s) { return QString::fromStdString(s); }
 constexpr int kInputError = 1;
 constexpr int kUsageError = 2;
 
-QJsonValue number(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null); }
-
 const auto& kSetNames = engine::kAlignmentPolynomialNames;
 
 QJsonObject syncJson(const QString& file, const engine::TimeSyncReport& r) {
@@ -225,13 +223,8 @@ int runAlign(const QStringList& arguments, Io& io) {
         QStringLiteral("NAME"));
     parser.addOptions({jsonOption, profileOption, pitchProfileOption, scenarioOption, magCalOption, alignmentOption,
                        syncOption, offsetOption, filterOption});
-    if (!parser.parse(arguments)) {
-        io.err << "rimu align: " << parser.errorText() << "\n";
-        return kUsageError;
-    }
-    if (parser.isSet(QStringLiteral("help"))) {
-        io.out << parser.helpText();
-        return 0;
+    if (const auto exit = parseCommandLine(parser, arguments, QStringLiteral("align"), io)) {
+        return *exit;
     }
     const QStringList positional = parser.positionalArguments();
     const bool offsetMode = parser.isSet(offsetOption);

@@ -28,56 +28,15 @@ using engine::ParameterSet;
 QString tr(const char* text) { return QCoreApplication::translate("rimu", text); }
 QString q(const std::string& s) { return QString::fromStdString(s); }
 
-QJsonValue number(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null); }
-
 QJsonObject axes(const engine::Vec3& v) {
     return QJsonObject{{QStringLiteral("yaw"), number(v.x)},
                        {QStringLiteral("roll"), number(v.y)},
                        {QStringLiteral("pitch"), number(v.z)}};
 }
 
-QJsonObject paramsJson(const ParameterSet& p) {
-    QJsonObject o;
-    for (const auto& [name, value] : p) {
-        o.insert(q(name), number(value));
-    }
-    return o;
-}
-
-QJsonArray strings(const std::vector<std::string>& v) {
-    QJsonArray a;
-    for (const std::string& s : v) {
-        a.append(q(s));
-    }
-    return a;
-}
-
 QString num(double v, int width, int decimals) {
     return std::isfinite(v) ? QString::number(v, 'f', decimals).rightJustified(width)
                             : QStringLiteral("–").rightJustified(width);
-}
-
-/// `--set NAME=VALUE` values by name.
-/// The recording of `file`, named by the file as the user gave it (our exports keep the name they were made from).
-engine::Recording load(const QString& file) {
-    engine::Recording r = engine::loadRecording(file.toStdString());
-    r.path = file.toStdString();
-    return r;
-}
-
-ParameterSet parseSets(const QStringList& sets) {
-    ParameterSet out;
-    for (const QString& s : sets) {
-        const qsizetype eq = s.indexOf(QLatin1Char('='));
-        bool ok = false;
-        const double v = eq > 0 ? s.mid(eq + 1).toDouble(&ok) : 0.0;
-        if (eq <= 0 || !ok || !std::isfinite(v)) {
-            throw engine::InputError(
-                tr("--set: '%1' is not NAME=VALUE with a finite number (e.g. madgwick.beta=0.1)").arg(s).toStdString());
-        }
-        out[s.left(eq).trimmed().toStdString()] = v;
-    }
-    return out;
 }
 
 double parseSeconds(const QCommandLineParser& parser, const QCommandLineOption& option, bool allowNegative = false) {
@@ -266,13 +225,8 @@ int runAnalyze(const QStringList& arguments, Io& io) {
                           &countOpt, &stepOpt, &firstOpt, &shortOpt, &longOpt, &driftFirstOpt, &driftSecondOpt}) {
         parser.addOption(*o);
     }
-    if (!parser.parse(arguments)) {
-        io.err << "rimu analyze: " << parser.errorText() << "\n";
-        return 2;
-    }
-    if (parser.isSet(QStringLiteral("help"))) {
-        io.out << parser.helpText();
-        return 0;
+    if (const auto exit = parseCommandLine(parser, arguments, QStringLiteral("analyze"), io)) {
+        return *exit;
     }
     QStringList positional = parser.positionalArguments();
     if (positional.isEmpty()) {
@@ -365,7 +319,7 @@ int runAnalyze(const QStringList& arguments, Io& io) {
                        << "\n";
             }
             for (const QString& f : positional) {
-                const engine::StaticTestResult r = engine::analyzeStaticTest(load(f), options, s, p);
+                const engine::StaticTestResult r = engine::analyzeStaticTest(loadNamed(f), options, s, p);
                 recs.append(staticJson(r));
                 if (table) {
                     printNotes(r.path, r.notes, io);
@@ -412,7 +366,7 @@ int runAnalyze(const QStringList& arguments, Io& io) {
                        << "\n";
             }
             for (const QString& f : positional) {
-                const engine::LongTermResult r = engine::analyzeLongTerm(load(f), options, s, p);
+                const engine::LongTermResult r = engine::analyzeLongTerm(loadNamed(f), options, s, p);
                 recs.append(longTermJson(r));
                 if (!table) {
                     continue;
@@ -460,7 +414,7 @@ int runAnalyze(const QStringList& arguments, Io& io) {
                        << "\n";
             }
             for (const QString& f : positional) {
-                const engine::DisturbanceResult r = engine::analyzeDisturbance(load(f), options, sets);
+                const engine::DisturbanceResult r = engine::analyzeDisturbance(loadNamed(f), options, sets);
                 recs.append(disturbanceJson(r));
                 if (!table) {
                     continue;

@@ -40,8 +40,6 @@ using engine::ParameterSet;
 QString tr(const char* text) { return QCoreApplication::translate("rimu", text); }
 QString q(const std::string& s) { return QString::fromStdString(s); }
 
-QJsonValue number(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null); }
-
 QJsonObject axes(const engine::Vec3& v, double mean) {
     QJsonObject o;
     o.insert(QStringLiteral("yaw"), number(v.x));
@@ -49,30 +47,6 @@ QJsonObject axes(const engine::Vec3& v, double mean) {
     o.insert(QStringLiteral("pitch"), number(v.z));
     o.insert(QStringLiteral("mean"), number(mean));
     return o;
-}
-
-QJsonObject params(const ParameterSet& p) {
-    QJsonObject o;
-    for (const auto& [name, value] : p) {
-        o.insert(q(name), number(value));
-    }
-    return o;
-}
-
-/// `--set NAME=VALUE` values by name; throws naming the option for a malformed one.
-ParameterSet parseSets(const QStringList& sets) {
-    ParameterSet out;
-    for (const QString& s : sets) {
-        const qsizetype eq = s.indexOf(QLatin1Char('='));
-        bool ok = false;
-        const double v = eq > 0 ? s.mid(eq + 1).toDouble(&ok) : 0.0;
-        if (eq <= 0 || !ok || !std::isfinite(v)) {
-            throw engine::InputError(
-                tr("--set: '%1' is not NAME=VALUE with a finite number (e.g. madgwick.beta=0.1)").arg(s).toStdString());
-        }
-        out[s.left(eq).trimmed().toStdString()] = v;
-    }
-    return out;
 }
 
 /// Overrides per filter; every `--set` must name a parameter of a filter that runs.
@@ -224,7 +198,7 @@ int benchJig(const std::vector<engine::Recording>& recordings, const engine::Jig
     QJsonObject fjson;
     for (size_t f = 0; f < filters.size(); ++f) {
         QJsonObject o;
-        o.insert(QStringLiteral("params"), params(results.front()[f].params));
+        o.insert(QStringLiteral("params"), paramsJson(results.front()[f].params));
         o.insert(QStringLiteral("kte_deg"), axes(summary[f].kte, summary[f].meanKte));
         o.insert(QStringLiteral("rmse_deg"), axes(summary[f].rmse, summary[f].meanRmse));
         o.insert(QStringLiteral("std_deg"),
@@ -331,13 +305,8 @@ int runBench(const QStringList& arguments, Io& io) {
     parser.addOption(setOption);
     parser.addOption(jsonOption);
     parser.addOption(listOption);
-    if (!parser.parse(arguments)) {
-        io.err << "rimu bench: " << parser.errorText() << "\n";
-        return 2;
-    }
-    if (parser.isSet(QStringLiteral("help"))) {
-        io.out << parser.helpText();
-        return 0;
+    if (const auto exit = parseCommandLine(parser, arguments, QStringLiteral("bench"), io)) {
+        return *exit;
     }
     if (parser.isSet(listOption)) {
         for (const std::string& n : JigEvaluation::filterNames()) {

@@ -32,18 +32,7 @@ QString qs(const std::string& s) { return QString::fromStdString(s); }
 constexpr int kInputError = 1;
 constexpr int kUsageError = 2;
 
-/// A number for JSON: NaN and infinities become null (JSON has no NaN).
-QJsonValue number(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null); }
-
 QJsonArray array(const Vec3& v) { return QJsonArray{number(v.x), number(v.y), number(v.z)}; }
-
-QJsonArray strings(const std::vector<std::string>& list) {
-    QJsonArray a;
-    for (const std::string& s : list) {
-        a.append(qs(s));
-    }
-    return a;
-}
 
 QString vec(const Vec3& v, int precision) {
     return QStringLiteral("%1 %2 %3")
@@ -313,13 +302,8 @@ int runCalibrate(const QStringList& arguments, Io& io) {
                                         tr("gyro: the axis that sees the motor, x, y or z (default: detected)."),
                                         QStringLiteral("AXIS"));
     parser.addOptions({sensorOption, jsonOption, regionsOption, marginOption, axisOption});
-    if (!parser.parse(arguments)) {
-        io.err << "rimu calibrate: " << parser.errorText() << "\n";
-        return kUsageError;
-    }
-    if (parser.isSet(QStringLiteral("help"))) {
-        io.out << parser.helpText();
-        return 0;
+    if (const auto exit = parseCommandLine(parser, arguments, QStringLiteral("calibrate"), io)) {
+        return *exit;
     }
     const QStringList positional = parser.positionalArguments();
     if (positional.size() != 2 ||

@@ -8,6 +8,7 @@
 #include <QSaveFile>
 
 #include <algorithm>
+#include <cmath>
 
 namespace rimu::cli {
 
@@ -15,6 +16,58 @@ namespace {
 QString tr(const char* text) { return QCoreApplication::translate("rimu", text); }
 QString q(const std::string& s) { return QString::fromStdString(s); }
 }  // namespace
+
+std::optional<int> parseCommandLine(QCommandLineParser& parser, const QStringList& arguments, const QString& command,
+                                    Io& io) {
+    if (!parser.parse(arguments)) {
+        io.err << "rimu " << command << ": " << parser.errorText() << "\n";
+        return 2;
+    }
+    if (parser.isSet(QStringLiteral("help"))) {
+        io.out << parser.helpText();
+        return 0;
+    }
+    return std::nullopt;
+}
+
+engine::Recording loadNamed(const QString& file) {
+    engine::Recording r = engine::loadRecording(file.toStdString());
+    r.path = file.toStdString();
+    return r;
+}
+
+engine::ParameterSet parseSets(const QStringList& sets) {
+    engine::ParameterSet out;
+    for (const QString& s : sets) {
+        const qsizetype eq = s.indexOf(QLatin1Char('='));
+        bool ok = false;
+        const double v = eq > 0 ? s.mid(eq + 1).toDouble(&ok) : 0.0;
+        if (eq <= 0 || !ok || !std::isfinite(v)) {
+            throw engine::InputError(
+                tr("--set: '%1' is not NAME=VALUE with a finite number (e.g. madgwick.beta=0.1)").arg(s).toStdString());
+        }
+        out[s.left(eq).trimmed().toStdString()] = v;
+    }
+    return out;
+}
+
+QJsonValue number(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null); }
+
+QJsonObject paramsJson(const engine::ParameterSet& p) {
+    QJsonObject o;
+    for (const auto& [name, value] : p) {
+        o.insert(q(name), number(value));
+    }
+    return o;
+}
+
+QJsonArray strings(const std::vector<std::string>& list) {
+    QJsonArray a;
+    for (const std::string& s : list) {
+        a.append(q(s));
+    }
+    return a;
+}
 
 EvalOptionSet::EvalOptionSet()
     : profile(QStringLiteral("profile"), tr("Evaluation profile: dissertation (the 2018 pipeline) or default."),

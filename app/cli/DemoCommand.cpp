@@ -3,6 +3,7 @@
 // reports seeded noisy readings, every filter runs on them, and the dissertation's error pipeline (bias from the
 // static start, initial orientation removed by the Markley average, 'ZXY' Euler errors, KTE/RMSE) scores them.
 #include "bench/OrientationFilter.hpp"
+#include "cli/CliSupport.hpp"
 #include "cli/Command.hpp"
 #include "sim/SyntheticImu.hpp"
 
@@ -91,13 +92,8 @@ int runDemo(const QStringList& arguments, Io& io) {
     const QCommandLineOption seedOption(QStringLiteral("seed"), QCoreApplication::translate("rimu", "Noise seed."),
                                         QStringLiteral("N"), QStringLiteral("1"));
     parser.addOption(seedOption);
-    if (!parser.parse(arguments)) {
-        io.err << "rimu demo: " << parser.errorText() << "\n";
-        return 2;
-    }
-    if (parser.isSet(QStringLiteral("help"))) {
-        io.out << parser.helpText();
-        return 0;
+    if (const auto exit = parseCommandLine(parser, arguments, QStringLiteral("demo"), io)) {
+        return *exit;
     }
     bool seedOk = false;
     const qulonglong seed = parser.value(seedOption).toULongLong(&seedOk);

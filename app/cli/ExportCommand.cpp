@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // `rimu export FILE --csv DIR | --mat OUT.mat` (product.md): any readable recording to one CSV per stream (one row per
 // sample, units in the header) or to a MATLAB v5 file. Both writers are atomic: a failure leaves no partial output.
+#include "cli/CliSupport.hpp"
 #include "cli/Command.hpp"
 #include "engine/Errors.hpp"
 #include "engine/io/Export.hpp"
@@ -22,13 +23,8 @@ int runExport(const QStringList& arguments, Io& io) {
     const QCommandLineOption matOpt(QStringLiteral("mat"), tr("Write a MATLAB v5 file."), QStringLiteral("OUT"));
     parser.addOption(csvOpt);
     parser.addOption(matOpt);
-    if (!parser.parse(arguments)) {
-        io.err << "rimu export: " << parser.errorText() << "\n";
-        return 2;
-    }
-    if (parser.isSet(QStringLiteral("help"))) {
-        io.out << parser.helpText();
-        return 0;
+    if (const auto exit = parseCommandLine(parser, arguments, QStringLiteral("export"), io)) {
+        return *exit;
     }
     const QStringList files = parser.positionalArguments();
     if (files.size() != 1 || parser.isSet(csvOpt) == parser.isSet(matOpt)) {

@@ -49,15 +49,7 @@ QCommandLineOption timeLimitOption() {
 /// status.
 int parse(QCommandLineParser& parser, const QStringList& arguments, const QString& name, Io& io) {
     parser.addHelpOption();
-    if (!parser.parse(arguments)) {
-        io.err << "rimu jig " << name << ": " << parser.errorText() << "\n";
-        return kUsageError;
-    }
-    if (parser.isSet(QStringLiteral("help"))) {
-        io.out << parser.helpText();
-        return 0;
-    }
-    return -1;
+    return parseCommandLine(parser, arguments, QStringLiteral("jig ") + name, io).value_or(-1);
 }
 
 double positiveNumber(const QCommandLineParser& parser, const QString& option) {

@@ -134,13 +134,8 @@ int runOptimize(const QStringList& arguments, Io& io) {
         parser.addOption(*o);
     }
     evalOpts.addTo(parser);
-    if (!parser.parse(arguments)) {
-        io.err << "rimu optimize: " << parser.errorText() << "\n";
-        return 2;
-    }
-    if (parser.isSet(QStringLiteral("help"))) {
-        io.out << parser.helpText();
-        return 0;
+    if (const auto exit = parseCommandLine(parser, arguments, QStringLiteral("optimize"), io)) {
+        return *exit;
     }
 
     try {

@@ -36,13 +36,6 @@ namespace {
 QString tr(const char* text) { return QCoreApplication::translate("rimu", text); }
 QString q(const std::string& s) { return QString::fromStdString(s); }
 
-/// The recording of `file`, named by the file as the user gave it (our exports keep the name they were made from).
-engine::Recording loadAnalysed(const QString& file) {
-    engine::Recording r = engine::loadRecording(file.toStdString());
-    r.path = file.toStdString();
-    return r;
-}
-
 }  // namespace
 
 int runReport(const QStringList& arguments, Io& io) {
@@ -86,13 +79,8 @@ int runReport(const QStringList& arguments, Io& io) {
          {&studyOption, &studyGridOption, &staticOption, &longTermOption, &disturbanceOption, &analysisMagCalOption}) {
         parser.addOption(*o);
     }
-    if (!parser.parse(arguments)) {
-        io.err << "rimu report: " << parser.errorText() << "\n";
-        return 2;
-    }
-    if (parser.isSet(QStringLiteral("help"))) {
-        io.out << parser.helpText();
-        return 0;
+    if (const auto exit = parseCommandLine(parser, arguments, QStringLiteral("report"), io)) {
+        return *exit;
     }
     const QStringList files = parser.positionalArguments();
     const QStringList staticFiles = parser.values(staticOption);
@@ -191,13 +179,13 @@ int runReport(const QStringList& arguments, Io& io) {
             analysis.magCalibrationPath = parser.value(analysisMagCalOption).toStdString();
             analysis.filters = filters;
             for (const QString& f : staticFiles) {
-                extras.staticTests.push_back(engine::analyzeStaticTest(loadAnalysed(f), analysis));
+                extras.staticTests.push_back(engine::analyzeStaticTest(loadNamed(f), analysis));
             }
             for (const QString& f : longTermFiles) {
-                extras.longTerm.push_back(engine::analyzeLongTerm(loadAnalysed(f), analysis));
+                extras.longTerm.push_back(engine::analyzeLongTerm(loadNamed(f), analysis));
             }
             for (const QString& f : disturbanceFiles) {
-                extras.disturbance.push_back(engine::analyzeDisturbance(loadAnalysed(f), analysis));
+                extras.disturbance.push_back(engine::analyzeDisturbance(loadNamed(f), analysis));
             }
             std::vector<std::unique_ptr<engine::JigEvaluation>> evals;
             std::vector<engine::JigReportInput> inputs;
