@@ -10,7 +10,7 @@ target_compile_features(ProfileTest PRIVATE cxx_std_17)
 target_compile_definitions(ProfileTest PRIVATE RIMU_PROFILES_DIR="${_profiles}")
 
 rimu_add_test(NAME JigCliTest SOURCES JigCliTest.cpp
-  LIBS rimu::devices GTest::gtest LABELS integration ARGS $<TARGET_FILE:rimu>)
+  LIBS rimu::devices rimu_tool_test_support GTest::gtest LABELS integration ARGS $<TARGET_FILE:rimu>)
 target_compile_features(JigCliTest PRIVATE cxx_std_17)
 target_compile_definitions(JigCliTest PRIVATE RIMU_PROFILES_DIR="${_profiles}")
 add_dependencies(JigCliTest rimu)

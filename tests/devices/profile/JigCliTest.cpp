@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // `rimu jig check|preview|template` as a user runs them: exit codes, messages on stderr naming the file, the
 // command and the line, the one-line summary, the preview's JSON keys and CSV, templates written as JSON.
+#include "ToolRun.hpp"
 #include "devices/profile/MotionProfile.hpp"
 #include "devices/profile/ProfileJson.hpp"
 #include "devices/profile/ProfileTemplates.hpp"
@@ -11,7 +12,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QRegularExpression>
 #include <QTemporaryDir>
 
@@ -30,14 +30,9 @@ struct CliRun {
 };
 
 CliRun rimu(const QStringList& args) {
-    QProcess p;
-    p.start(g_rimu, QStringList{QStringLiteral("jig")} + args);
-    EXPECT_TRUE(p.waitForFinished(60000)) << "timeout";
-    CliRun r;
-    r.rc = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = QString::fromUtf8(p.readAllStandardOutput());
-    r.err = QString::fromUtf8(p.readAllStandardError());
-    return r;
+    const ::rimu::test::ToolRun r = ::rimu::test::runTool(g_rimu, QStringList{QStringLiteral("jig")} + args, 60000);
+    EXPECT_NE(r.exitCode, -1) << "timeout or crash";
+    return CliRun{r.exitCode, QString::fromUtf8(r.out), QString::fromUtf8(r.err)};
 }
 
 class JigCli : public ::testing::Test {

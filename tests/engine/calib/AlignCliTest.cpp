@@ -6,6 +6,7 @@
 // argument.
 #include "Datasets.hpp"
 #include "OffsetSim.hpp"
+#include "ToolRun.hpp"
 #include "engine/io/Export.hpp"
 #include "engine/io/Import.hpp"
 
@@ -15,7 +16,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QStringList>
 #include <QTemporaryDir>
 
@@ -28,26 +28,9 @@ namespace {
 
 std::string g_rimu;
 
-struct ToolRun {
-    int exitCode = -1;
-    QByteArray out;
-    QByteArray err;
-};
+using rimu::test::ToolRun;
 
-ToolRun runRimu(const QStringList& args) {
-    QProcess p;
-    p.start(QString::fromStdString(g_rimu), args);
-    ToolRun r;
-    if (!p.waitForFinished(300000)) {
-        p.kill();
-        p.waitForFinished();
-        return r;
-    }
-    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
-}
+ToolRun runRimu(const QStringList& args) { return rimu::test::runTool(QString::fromStdString(g_rimu), args); }
 
 TEST(AlignCli, BadCommandLinesAreUsageErrors) {
     EXPECT_EQ(runRimu({QStringLiteral("align")}).exitCode, 2);

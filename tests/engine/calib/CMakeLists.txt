@@ -13,11 +13,11 @@ rimu_add_test(NAME CalibLabDataTest GTEST SOURCES CalibLabDataTest.cpp LabData.h
 
 # The tool on recordings the test generates (written with the engine's .mat export).
 rimu_add_test(NAME CalibrateCliTest SOURCES CalibrateCliTest.cpp GyroSim.hpp
-  LIBS rimu::engine GTest::gtest LABELS integration ARGS $<TARGET_FILE:rimu>)
+  LIBS rimu::engine rimu_tool_test_support GTest::gtest LABELS integration ARGS $<TARGET_FILE:rimu>)
 add_dependencies(CalibrateCliTest rimu)
 # `rimu align`: bad command lines and files always; the shared alignment runs when present (skipped otherwise).
 rimu_add_test(NAME AlignCliTest SOURCES AlignCliTest.cpp OffsetSim.hpp
-  LIBS rimu::engine rimu::sim rimu_test_support GTest::gtest LABELS integration ARGS $<TARGET_FILE:rimu>)
+  LIBS rimu::engine rimu::sim rimu_test_support rimu_tool_test_support GTest::gtest LABELS integration ARGS $<TARGET_FILE:rimu>)
 add_dependencies(AlignCliTest rimu)
 
 # The tool on the shared datasets: skipped (SKIPPED: ...) when they are absent.

@@ -3,6 +3,7 @@
 // simulated jig speed-step run), written with the engine's .mat export and read back by the tool: the JSON must
 // carry the product's keys and recover the truth. The path of the `rimu` binary is the first argument.
 #include "GyroSim.hpp"
+#include "ToolRun.hpp"
 #include "engine/io/Export.hpp"
 
 #include <QByteArray>
@@ -11,7 +12,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QStringList>
 #include <QTemporaryDir>
 
@@ -26,32 +26,11 @@ namespace {
 
 std::string g_rimu;  // path of the tool under test
 
-struct ToolRun {
-    int exitCode = -1;
-    QByteArray out;
-    QByteArray err;
-};
+using rimu::test::ToolRun;
 
-ToolRun runRimu(const QStringList& args) {
-    QProcess p;
-    p.start(QString::fromStdString(g_rimu), args);
-    ToolRun r;
-    if (!p.waitForFinished(120000)) {
-        p.kill();
-        return r;
-    }
-    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
-}
+ToolRun runRimu(const QStringList& args) { return rimu::test::runTool(QString::fromStdString(g_rimu), args); }
 
-QJsonObject parse(const QByteArray& bytes) {
-    QJsonParseError error{};
-    const QJsonDocument doc = QJsonDocument::fromJson(bytes, &error);
-    EXPECT_EQ(error.error, QJsonParseError::NoError) << error.errorString().toStdString();
-    return doc.object();
-}
+QJsonObject parse(const QByteArray& bytes) { return rimu::test::parseJsonObject(bytes); }
 
 using rimu::engine::Recording;
 using rimu::engine::Stream3;

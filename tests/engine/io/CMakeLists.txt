@@ -25,6 +25,6 @@ rimu_add_test(NAME BroadSharedDataTest GTEST SOURCES BroadSharedDataTest.cpp LIB
   LABELS integration)
 
 # `rimu export` on an action 0xAA recording written by the test (temperature.csv, no BNO055 magnetometer).
-rimu_add_test(NAME ExportCliTest SOURCES ExportCliTest.cpp LIBS rimu_io_test_support GTest::gtest
+rimu_add_test(NAME ExportCliTest SOURCES ExportCliTest.cpp LIBS rimu_io_test_support rimu_tool_test_support GTest::gtest
   LABELS integration ARGS $<TARGET_FILE:rimu>)
 add_dependencies(ExportCliTest rimu)

@@ -4,9 +4,9 @@
 // holds the temperature. The path of the `rimu` binary is the first argument.
 #include "IoTestSupport.hpp"
 #include "MatReader.hpp"
+#include "ToolRun.hpp"
 
 #include <QCoreApplication>
-#include <QProcess>
 #include <QStringList>
 
 #include <gtest/gtest.h>
@@ -21,16 +21,11 @@ namespace {
 std::string g_rimu;  // path of the tool under test
 
 int runRimu(const QStringList& args, QByteArray* err = nullptr) {
-    QProcess p;
-    p.start(QString::fromStdString(g_rimu), args);
-    if (!p.waitForFinished(120000)) {
-        p.kill();
-        return -1;
-    }
+    const rimu::test::ToolRun r = rimu::test::runTool(QString::fromStdString(g_rimu), args, 120000);
     if (err != nullptr) {
-        *err = p.readAllStandardError();
+        *err = r.err;
     }
-    return p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    return r.exitCode;
 }
 
 QString qs(const std::string& s) { return QString::fromStdString(s); }

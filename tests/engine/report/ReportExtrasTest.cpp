@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // `rimu report --study --static --longterm --disturbance`: the per-scenario best parameters against an independent
 // grid of evaluations, the sections' numbers against `rimu analyze --json`, the figures, and bad inputs.
+#include "ReportTestSupport.hpp"
 #include "engine/io/Import.hpp"
 #include "engine/opt/GridSearch.hpp"
 #include "engine/report/AnalysisReport.hpp"
@@ -14,7 +15,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QRegularExpression>
 
 #include <gtest/gtest.h>
@@ -25,53 +25,16 @@
 namespace rimu::engine {
 namespace {
 
-QString env(const char* name) { return qEnvironmentVariable(name); }
+using test::dataUriImages;
+using test::env;
 QString jigRun() { return env("RIMU_REPORT_DIR") + QStringLiteral("/synthetic_run.mat"); }
 QString staticDir() { return env("RIMU_REPORT_DIR") + QStringLiteral("/static"); }
 QString staticFile(const char* name) { return staticDir() + QLatin1Char('/') + QLatin1String(name); }
 
-class ReportExtrasTest : public ::testing::Test {
+class ReportExtrasTest : public test::ReportToolTest {
 protected:
-    static void SetUpTestSuite() {
-        static int argc = 1;
-        static char name[] = "ReportExtrasTest";
-        static char* argv[] = {name, nullptr};
-        if (QCoreApplication::instance() == nullptr) {
-            s_app = new QApplication(argc, argv);
-        }
-    }
-    static QApplication* s_app;
-
-    static int rimu(const QStringList& args, QString* out = nullptr, QString* err = nullptr) {
-        QProcess p;
-        p.start(env("RIMU_EXE"), args);
-        if (!p.waitForFinished(280000)) {
-            return -1;
-        }
-        if (out != nullptr) {
-            *out = QString::fromUtf8(p.readAllStandardOutput());
-        }
-        if (err != nullptr) {
-            *err = QString::fromUtf8(p.readAllStandardError());
-        }
-        return p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    }
-    static QString outDir() {
-        const QString d = env("RIMU_REPORT_DIR") + QStringLiteral("/extras_out");
-        QDir().mkpath(d);
-        return d;
-    }
+    static QString outDir() { return ReportToolTest::outDir(QStringLiteral("extras_out")); }
 };
-QApplication* ReportExtrasTest::s_app = nullptr;
-
-std::vector<QImage> dataUriImages(const QString& html) {
-    std::vector<QImage> out;
-    const QRegularExpression re(QStringLiteral("src=\"data:image/png;base64,([A-Za-z0-9+/=]+)\""));
-    for (auto it = re.globalMatch(html); it.hasNext();) {
-        out.push_back(QImage::fromData(QByteArray::fromBase64(it.next().captured(1).toLatin1()), "PNG"));
-    }
-    return out;
-}
 
 /// The cells of the first row of table `cls` whose first cell is `first`.
 QStringList tableRow(const QString& html, const QString& cls, const QString& first) {

@@ -2,6 +2,7 @@
 // `rimu report`: the report's content against an independent computation and against `rimu bench --json`, the
 // embedded figures, the PDF, and bad inputs (non-zero exit, no output file).
 #include "../io/IoTestSupport.hpp"
+#include "ReportTestSupport.hpp"
 #include "engine/io/Import.hpp"
 #include "engine/report/JigReport.hpp"
 #include "engine/report/ReportRender.hpp"
@@ -12,7 +13,6 @@
 #include <QImage>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QRegularExpression>
 
 #include <gtest/gtest.h>
@@ -24,50 +24,17 @@
 namespace rimu::engine {
 namespace {
 
-QString env(const char* name) { return qEnvironmentVariable(name); }
+using test::dataUriImages;
+using test::env;
 QString runPath() { return env("RIMU_REPORT_DIR") + QStringLiteral("/synthetic_run.mat"); }
 
-class ReportTest : public ::testing::Test {
+class ReportTest : public test::ReportToolTest {
 protected:
-    static void SetUpTestSuite() {
-        static int argc = 1;
-        static char name[] = "ReportTest";
-        static char* argv[] = {name, nullptr};
-        if (QCoreApplication::instance() == nullptr) {
-            s_app = new QApplication(argc, argv);
-        }
-    }
-    static QApplication* s_app;
-
-    /// Runs rimu with `args`; returns the exit code (−1 when it did not run).
+    static QString outDir() { return ReportToolTest::outDir(QStringLiteral("out")); }
     static int rimu(const QStringList& args, QString* err = nullptr) {
-        QProcess p;
-        p.start(env("RIMU_EXE"), args);
-        if (!p.waitForFinished(240000)) {
-            return -1;
-        }
-        if (err != nullptr) {
-            *err = QString::fromUtf8(p.readAllStandardError());
-        }
-        return p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    }
-    static QString outDir() {
-        const QString d = env("RIMU_REPORT_DIR") + QStringLiteral("/out");
-        QDir().mkpath(d);
-        return d;
+        return ReportToolTest::rimu(args, nullptr, err);
     }
 };
-QApplication* ReportTest::s_app = nullptr;
-
-/// The images of the HTML's data URIs, in order.
-std::vector<QImage> dataUriImages(const QString& html) {
-    std::vector<QImage> out;
-    const QRegularExpression re(QStringLiteral("src=\"data:image/png;base64,([A-Za-z0-9+/=]+)\""));
-    for (auto it = re.globalMatch(html); it.hasNext();) {
-        out.push_back(QImage::fromData(QByteArray::fromBase64(it.next().captured(1).toLatin1()), "PNG"));
-    }
-    return out;
-}
 
 /// The numbers of the row of `filter` in the table of class `table`: yaw, roll, pitch, mean.
 std::vector<double> tableRow(const QString& html, const QString& table, const QString& filter) {
