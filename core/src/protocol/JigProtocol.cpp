@@ -26,6 +26,7 @@ const char kTextHeaderError[] = "Header errado\r\n";
 const char kTextNotLoaded[] = "Comandos nao enviados\r\n";
 const char kTextTooMany[] = "Comandos demais\r\n";
 const char kTextEmpty[] = "Lista vazia\r\n";
+const char kTextBaseLimit[] = "Base no limite\r\n";
 const uint8_t kByteStart = kJigReplyStart;
 const uint8_t kByteNext = kJigReplyNext;
 const uint8_t kByteEnd = kJigReplyEnd;
@@ -36,12 +37,13 @@ struct ReplyText {
     JigReply kind;
 };
 
-constexpr uint8_t kTextCount = 4;
+constexpr uint8_t kTextCount = 5;
 const ReplyText kTexts[kTextCount] = {
     {kTextHeaderError, uint8_t(sizeof(kTextHeaderError) - 1U), JigReply::HeaderError},
     {kTextNotLoaded, uint8_t(sizeof(kTextNotLoaded) - 1U), JigReply::NotLoaded},
     {kTextTooMany, uint8_t(sizeof(kTextTooMany) - 1U), JigReply::TooManyCommands},
     {kTextEmpty, uint8_t(sizeof(kTextEmpty) - 1U), JigReply::EmptySequence},
+    {kTextBaseLimit, uint8_t(sizeof(kTextBaseLimit) - 1U), JigReply::BaseLimit},
 };
 
 const uint8_t* asBytes(const char* text) { return reinterpret_cast<const uint8_t*>(text); }
@@ -112,6 +114,7 @@ const uint8_t* jigReplyBytes(JigReply reply, uint8_t& length) {
         case JigReply::NotLoaded:
         case JigReply::TooManyCommands:
         case JigReply::EmptySequence:
+        case JigReply::BaseLimit:
             for (uint8_t i = 0; i < kTextCount; ++i) {
                 if (kTexts[i].kind == reply) {
                     length = kTexts[i].length;
@@ -159,6 +162,7 @@ void JigReplyDecoder::count(const JigReplyEvent& e) {
         case JigReply::NotLoaded:
         case JigReply::TooManyCommands:
         case JigReply::EmptySequence:
+        case JigReply::BaseLimit:
             ++m_counters.texts;
             break;
         case JigReply::None:

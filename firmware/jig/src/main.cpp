@@ -25,7 +25,6 @@ namespace fj = rimu::firmware::jig;
 
 // The added report. It starts with a letter no other reply starts with and contains no byte that starts a reply, so
 // a decoder that resynchronises on 'S', 'N', 'E' and the text initials stays in step.
-const uint8_t kTextBaseLimit[] = {'B', 'a', 's', 'e', ' ', 'n', 'o', ' ', 'l', 'i', 'm', 'i', 't', 'e', '\r', '\n'};
 const uint8_t kReplyNext = cp::kJigReplyNext;
 const uint8_t kReplyEnd = cp::kJigReplyEnd;
 // Events produced per main-loop pass, so that replies and received bytes are handled between batches.
@@ -137,7 +136,9 @@ void sendRunReplies() {
         g_nextsSent = uint8_t(g_nextsSent + 1U);
     }
     while (fj::board::limitReports() != g_limitsSent) {
-        if (!fj::serial::tryWrite(kTextBaseLimit, uint8_t(sizeof(kTextBaseLimit)))) {
+        uint8_t length = 0;
+        const uint8_t* text = cp::jigReplyBytes(cp::JigReply::BaseLimit, length);
+        if (!fj::serial::tryWrite(text, length)) {
             return;
         }
         g_limitsSent = uint8_t(g_limitsSent + 1U);

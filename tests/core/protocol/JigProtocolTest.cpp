@@ -560,8 +560,9 @@ TEST(JigReplyDecoder, RunRepliesWithOffsets) {
 TEST(JigReplyDecoder, EveryReplyTextRoundTrips) {
     std::string stream;
     std::vector<JigReply> kinds;
-    for (JigReply r : {JigReply::HeaderError, JigReply::Start, JigReply::NotLoaded, JigReply::Next,
-                       JigReply::TooManyCommands, JigReply::End, JigReply::EmptySequence, JigReply::HeaderError}) {
+    for (JigReply r :
+         {JigReply::HeaderError, JigReply::Start, JigReply::NotLoaded, JigReply::Next, JigReply::TooManyCommands,
+          JigReply::End, JigReply::EmptySequence, JigReply::BaseLimit, JigReply::HeaderError}) {
         stream += replyText(r);
         kinds.push_back(r);
     }
@@ -580,7 +581,7 @@ TEST(JigReplyDecoder, EveryReplyTextRoundTrips) {
 // byte that starts a reply. Checked here for every text.
 TEST(JigReplyDecoder, TextsCannotHideAReplyStart) {
     const JigReply texts[] = {JigReply::HeaderError, JigReply::NotLoaded, JigReply::TooManyCommands,
-                              JigReply::EmptySequence};
+                              JigReply::EmptySequence, JigReply::BaseLimit};
     std::string starts = "SNE";
     for (JigReply t : texts) {
         starts += replyText(t)[0];

@@ -125,6 +125,7 @@ enum class JigReply : uint8_t {
     NotLoaded,        ///< "Comandos nao enviados\r\n": "St" without a loaded sequence (old firmware)
     TooManyCommands,  ///< "Comandos demais\r\n": more than 249 commands, sequence rejected (added)
     EmptySequence,    ///< "Lista vazia\r\n": "Sc" + end marker without a command, rejected (added)
+    BaseLimit,        ///< "Base no limite\r\n": a command's base steps stopped at the travel limit (added)
     Unrecognised,     ///< host side only: bytes that are none of the above
 };
 
