@@ -89,6 +89,8 @@ const char* jigReplyName(cp::JigReply reply) {
             return "Comandos demais";
         case cp::JigReply::EmptySequence:
             return "Lista vazia";
+        case cp::JigReply::BaseLimit:
+            return "Base no limite";
         case cp::JigReply::Unrecognised:
             return "unrecognised bytes";
         case cp::JigReply::None:
