@@ -6,7 +6,7 @@ set -euo pipefail
 
 packages=(
   # toolchain and test tools
-  build-essential cmake ninja-build pkg-config git clang libclang-rt-14-dev clang-format clang-tidy
+  build-essential cmake ninja-build pkg-config git python3 clang libclang-rt-14-dev clang-format clang-tidy
   libgtest-dev libgmock-dev libbenchmark-dev
   # numerics and file formats
   libeigen3-dev libmatio-dev libsqlite3-dev libnlopt-cxx-dev
