@@ -16,3 +16,5 @@ add_test(NAME core_benchmarks_full
          COMMAND core_benchmarks --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
                  --benchmark_format=json --benchmark_out=${CMAKE_CURRENT_BINARY_DIR}/core_benchmarks.json)
 set_tests_properties(core_benchmarks_full PROPERTIES LABELS slow TIMEOUT 1800)
+
+add_subdirectory(devices)

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-// `rimu acquire --rimu PORT --jig PORT --profile PROFILE --action 0xA5 --out SESSION`: a headless lab run.
+// `rimu acquire --rimu PORT --jig PORT --profile PROFILE --action 0xA5 --out SESSION`: a headless lab run. The
+// RIMU's protocol is found by the framed handshake (legacy when unanswered; --protocol legacy skips it); stdout
+// gets one summary line naming the session, the outcome and the protocol.
 #include "cli/CliSupport.hpp"
 #include "cli/Command.hpp"
 #include "cli/Interrupt.hpp"
@@ -14,6 +16,7 @@
 #include <QCoreApplication>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QTextStream>
 #include <QTimer>
 
 namespace rimu::cli {
@@ -37,6 +40,11 @@ int runAcquire(const QStringList& arguments, Io& io) {
     parser.addOption({"no-reset-wait", tr("do not wait 3 s for the jig's Arduino to reset (simulators)")});
     parser.addOption({"connect-timeout", tr("seconds to wait for both devices (default 40)"), "s", "40"});
     parser.addOption({"note", tr("a note recorded in the session"), "text"});
+    parser.addOption({"protocol",
+                      tr("RIMU protocol: auto (framed handshake, legacy when unanswered; default) or legacy"), "p",
+                      "auto"});
+    parser.addOption(
+        {"handshake-ms", tr("wait for the framed handshake reply per attempt, ms (default 300)"), "ms", "300"});
     parser.addOption({"json", tr("write the run summary as JSON to a file or - for stdout"), "out"});
     if (!parser.parse(arguments)) {
         io.err << parser.errorText() << "\n";
@@ -75,7 +83,22 @@ int runAcquire(const QStringList& arguments, Io& io) {
         return 2;
     }
 
+    const QString protocol = parser.value("protocol");
+    if (protocol != QLatin1String("auto") && protocol != QLatin1String("legacy")) {
+        io.err << tr("rimu acquire: --protocol '%1' must be auto or legacy").arg(protocol) << "\n";
+        return 2;
+    }
+    const int handshakeMs = parser.value("handshake-ms").toInt(&ok);
+    if (!ok || handshakeMs <= 0 || handshakeMs > 60000) {
+        io.err << tr("rimu acquire: --handshake-ms '%1' must be 1..60000").arg(parser.value("handshake-ms")) << "\n";
+        return 2;
+    }
+
     devices::LabRunConfig config;
+    config.rimu.handshakeTimeoutMs = handshakeMs;
+    if (protocol == QLatin1String("legacy")) {
+        config.rimu.handshakeAttempts = 0;
+    }
     try {
         const devices::MotionProfile profile = devices::loadProfileFile(parser.value("profile"));
         const auto issues = devices::validateProfile(profile);
@@ -119,11 +142,22 @@ int runAcquire(const QStringList& arguments, Io& io) {
     });
     poll.start(100);
     const devices::LabRunResult result = run.runBlocking();
+    const char* outcome = result.outcome == devices::LabRunOutcome::Completed ? "completed"
+                          : result.outcome == devices::LabRunOutcome::Aborted ? "aborted"
+                                                                              : "failed";
+    // One summary line on stdout for scripts (stderr when stdout carries the JSON); the status lines went to stderr.
+    QTextStream& summaryOut = parser.value("json") == QLatin1String("-") ? io.err : io.out;
+    summaryOut << tr("%1: %2, RIMU protocol %3, %4 of %5 samples, %6 jig replies, %7 slips")
+                      .arg(parser.value("out"), QString::fromLatin1(outcome),
+                           QString::fromLatin1(devices::rimuProtocolName(result.protocol)))
+                      .arg(result.samples)
+                      .arg(result.expectedSamples)
+                      .arg(result.replies)
+                      .arg(result.slips)
+               << "\n";
+    summaryOut.flush();
 
     if (parser.isSet("json")) {
-        const char* outcome = result.outcome == devices::LabRunOutcome::Completed ? "completed"
-                              : result.outcome == devices::LabRunOutcome::Aborted ? "aborted"
-                                                                                  : "failed";
         const QJsonObject summary{{"outcome", outcome},
                                   {"message", result.message},
                                   {"session", parser.value("out")},
@@ -131,6 +165,8 @@ int runAcquire(const QStringList& arguments, Io& io) {
                                   {"expected_samples", static_cast<qint64>(result.expectedSamples)},
                                   {"jig_replies", static_cast<qint64>(result.replies)},
                                   {"slips", static_cast<qint64>(result.slips)},
+                                  {"lost_frames", static_cast<qint64>(result.lostFrames)},
+                                  {"rimu_protocol", QString::fromLatin1(devices::rimuProtocolName(result.protocol))},
                                   {"rimu_bytes", static_cast<qint64>(result.rimuBytes)},
                                   {"seconds", result.seconds}};
         if (!writeJson(QJsonDocument(summary), parser.value("json"), io)) {

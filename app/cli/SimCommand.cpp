@@ -8,6 +8,7 @@
 //
 //   rimu sim jig|rimu|lab [--pty] [--seed N] [--speed FACTOR] [--action CODE] [--duration S] [--profile FILE]
 //                         [--drift-ppm PPM] [--latency-ms MS] [--dipole T,D,M[,V]]... [--legacy-firmware] [--no-reset]
+//                         [--legacy-rimu]
 #include "cli/Command.hpp"
 #include "devices/profile/MotionProfile.hpp"
 #include "devices/profile/ProfileScript.hpp"
@@ -48,7 +49,7 @@ QString usage() {
     return tr(
         "Usage: rimu sim jig|rimu|lab [--pty] [--seed N] [--speed FACTOR] [--action CODE] [--duration S]\n"
         "                [--profile FILE] [--drift-ppm PPM] [--latency-ms MS] [--dipole T,D,M[,V]]...\n"
-        "                [--legacy-firmware] [--no-reset]");
+        "                [--legacy-firmware] [--no-reset] [--legacy-rimu]");
 }
 
 double number(const QCommandLineParser& parser, const QString& option, bool positive) {
@@ -323,7 +324,11 @@ int runSim(const QStringList& arguments, Io& io) {
     const QCommandLineOption legacy(QStringLiteral("legacy-firmware"),
                                     tr("Jig with the 2018 firmware's timing quirks (reference-hardware.md §1.6)."));
     const QCommandLineOption noReset(QStringLiteral("no-reset"), tr("The jig does not reset when its port is opened."));
-    parser.addOptions({pty, seed, speed, action, duration, profile, drift, latency, dipole, legacy, noReset});
+    const QCommandLineOption legacyRimu(
+        QStringLiteral("legacy-rimu"),
+        tr("The RIMU speaks only the legacy protocol and is silent to the framed handshake (the lab's board)."));
+    parser.addOptions(
+        {pty, seed, speed, action, duration, profile, drift, latency, dipole, legacy, noReset, legacyRimu});
     parser.addHelpOption();
     if (!parser.parse(arguments)) {
         io.err << "rimu sim: " << parser.errorText() << "\n" << usage() << "\n";
@@ -362,6 +367,7 @@ int runSim(const QStringList& arguments, Io& io) {
         sim::SimLabParams params;
         params.jig.schedule.legacy = parser.isSet(legacy);
         params.jig.resetOnOpen = !parser.isSet(noReset);
+        params.rimu.framed = !parser.isSet(legacyRimu);
         if (parser.isSet(drift)) {
             params.rimu.clockDriftPpm = number(parser, QStringLiteral("drift-ppm"), false);
         }

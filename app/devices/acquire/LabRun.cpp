@@ -25,26 +25,6 @@ namespace es = engine::session;
 
 namespace {
 
-SessionSample toSessionSample(const cp::RimuSample& s, int64_t rxNs) {
-    SessionSample out;
-    out.rxNs = rxNs;
-    out.seq = s.index;
-    out.present = s.fields;
-    out.flags = s.flags;
-    for (int g = 0; g < es::kGroupCount; ++g) {
-        const auto field = static_cast<cp::RimuField>(g);
-        if (!s.has(field)) {
-            continue;
-        }
-        const es::GroupSpan span = es::kGroupFields[g];
-        const int16_t* v = cp::rimuFieldValues(s, field);
-        for (uint8_t k = 0; k < span.count; ++k) {
-            out.values[static_cast<size_t>(span.first) + k] = v[k];
-        }
-    }
-    return out;
-}
-
 std::string commandsJson(const std::vector<core::motion::JigCommand>& commands) {
     QJsonArray a;
     for (const auto& c : commands) {
@@ -66,6 +46,65 @@ const char* outcomeName(LabRunOutcome o) {
 }
 
 }  // namespace
+
+SessionSample toSessionSample(const RimuWireItem& item, int64_t rxNs) {
+    const cp::RimuSample& s = item.sample;
+    SessionSample out;
+    out.rxNs = rxNs;
+    out.seq = item.deviceUs >= 0 ? item.sequence : s.index;
+    out.deviceUs = item.deviceUs;
+    out.present = s.fields;
+    out.flags = s.flags;
+    for (int g = 0; g < es::kGroupCount; ++g) {
+        const auto field = static_cast<cp::RimuField>(g);
+        if (!s.has(field)) {
+            continue;
+        }
+        const es::GroupSpan span = es::kGroupFields[g];
+        const int16_t* v = cp::rimuFieldValues(s, field);
+        for (uint8_t k = 0; k < span.count; ++k) {
+            out.values[static_cast<size_t>(span.first) + k] = v[k];
+        }
+    }
+    return out;
+}
+
+bool recordRimuItem(SessionWriter& session, const RimuWireItem& it, int64_t rxNs, std::vector<SessionSample>& samples,
+                    LabRunResult& result) {
+    const auto tr = [](const char* text) { return QCoreApplication::translate("rimu", text); };
+    switch (it.kind) {
+        case RimuWireItemKind::Sample:
+            samples.push_back(toSessionSample(it, rxNs));
+            return true;
+        case RimuWireItemKind::Slip:
+        case RimuWireItemKind::LostSync: {
+            ++result.slips;
+            const cp::RimuSlip& s = it.slip;
+            const bool lost = it.kind == RimuWireItemKind::LostSync;
+            session.appendEvent(rxNs, "rimu", lost ? "lost_sync" : "slip",
+                                (lost ? tr("no plausible alignment at byte %1")
+                                      : tr("byte slip at %1: %2 bytes skipped, shift %3, %4 samples lost"))
+                                    .arg(s.offset)
+                                    .arg(s.discardedBytes)
+                                    .arg(s.shiftBytes)
+                                    .arg(s.lostSamples)
+                                    .toStdString());
+            return true;
+        }
+        case RimuWireItemKind::Resync:
+            ++result.slips;
+            session.appendEvent(rxNs, "rimu", "resync",
+                                tr("%1 bytes discarded before a valid frame").arg(it.count).toStdString());
+            return true;
+        case RimuWireItemKind::Gap:
+            result.lostFrames += it.count;
+            session.appendEvent(rxNs, "rimu", "gap", tr("%1 frames lost").arg(it.count).toStdString());
+            return true;
+        case RimuWireItemKind::Frame:
+            break;
+    }
+    return false;
+}
 
 LabRun::LabRun(LabRunConfig config, QObject* parent) : QObject(parent), m_config(std::move(config)) {
     m_timer.setSingleShot(false);
@@ -121,7 +160,7 @@ void LabRun::start() {
     m_session->setMeta(es::metakey::kRimuAction, std::to_string(m_config.action));
     m_session->setMeta(es::metakey::kRimuRateHz, std::to_string(m_rateHz));
     m_session->setMeta(es::metakey::kRimuDurationS, std::to_string(m_config.durationS));
-    m_session->setMeta(es::metakey::kRimuProtocol, "legacy");
+    m_session->setMeta(es::metakey::kRimuProtocol, rimuProtocolName(RimuProtocol::Unknown));
     m_session->setMeta(es::metakey::kLabScaling, "jig_run");
     m_session->setMeta(es::metakey::kJigCommands, commandsJson(m_config.commands));
     if (!m_config.profileJson.empty()) {
@@ -136,21 +175,24 @@ void LabRun::start() {
         m_session->addNote(note);
     }
 
-    LinkOptions rimuOptions;
-    rimuOptions.stallTimeoutMs = 1000;
-    const uint8_t action = m_config.action;
-    m_rimu = std::make_unique<DeviceLink>(
-        transportFactoryFor(rimuSpec, SerialSettings::rimu(rimuSpec.serialPath)),
-        [action] { return std::make_unique<RimuLegacyStreamDecoder>(action); }, rimuOptions);
+    m_rimu = std::make_unique<RimuConnector>(transportFactoryFor(rimuSpec, SerialSettings::rimu(rimuSpec.serialPath)),
+                                             m_config.action, m_config.rimu);
     SerialSettings jigSerial = SerialSettings::jig(jigSpec.serialPath);
     if (!m_config.jigResetWait) {
         jigSerial.resetWaitMs = 0;
     }
     m_jig = std::make_unique<DeviceLink>(transportFactoryFor(jigSpec, jigSerial),
                                          [] { return std::make_unique<JigReplyStreamDecoder>(); });
-    connect(m_rimu.get(), &DeviceLink::batchesReady, this, &LabRun::takeRimu);
+    connect(m_rimu.get(), &RimuConnector::dataReady, this, &LabRun::takeRimu);
+    connect(m_rimu.get(), &RimuConnector::ready, this, &LabRun::onRimuReady);
+    connect(m_rimu.get(), &RimuConnector::bytesSent, this, [this](const QByteArray& bytes) {
+        if (m_session) {
+            m_session->appendRaw("rimu/tx", now(), reinterpret_cast<const uint8_t*>(bytes.constData()),
+                                 static_cast<size_t>(bytes.size()));
+        }
+    });
     connect(m_jig.get(), &DeviceLink::batchesReady, this, &LabRun::takeJig);
-    connect(m_rimu.get(), &DeviceLink::stateChanged, this,
+    connect(m_rimu.get(), &RimuConnector::stateChanged, this,
             [this](LinkState s, const QString& m) { onLinkState("rimu", s, m); });
     connect(m_jig.get(), &DeviceLink::stateChanged, this,
             [this](LinkState s, const QString& m) { onLinkState("jig", s, m); });
@@ -172,7 +214,27 @@ void LabRun::onLinkState(const char* device, LinkState state, const QString& mes
         finish(LabRunOutcome::Failed, message);
         return;
     }
-    if (!m_running && m_rimu->state() == LinkState::Connected && m_jig->state() == LinkState::Connected) {
+    if (!m_running && m_lastProbeNs == 0 && linksReady()) {
+        probeJig();
+    }
+}
+
+bool LabRun::linksReady() const {
+    return m_rimu && m_jig && m_rimu->isReady() && m_rimu->state() == LinkState::Connected &&
+           m_jig->state() == LinkState::Connected;
+}
+
+void LabRun::onRimuReady(RimuProtocol protocol, const QString& reason) {
+    m_result.protocol = protocol;
+    if (m_session) {
+        m_session->appendEvent(now(), "rimu", "protocol", reason.toStdString());
+        m_session->setMeta(es::metakey::kRimuProtocol, rimuProtocolName(protocol));
+        const QJsonObject devices{
+            {"rimu", m_config.rimuPort}, {"jig", m_config.jigPort}, {"rimu_device", m_rimu->deviceInfoJson()}};
+        m_session->setMeta(es::metakey::kDevices, QJsonDocument(devices).toJson(QJsonDocument::Compact).toStdString());
+    }
+    emit status(reason);
+    if (!m_finished && !m_running && m_lastProbeNs == 0 && linksReady()) {
         probeJig();
     }
 }
@@ -208,11 +270,7 @@ void LabRun::beginRun() {
 
     // 2. The RIMU command, then 3. "St" — the order of com_jig_rimu.m. The jig's parser needs no time: it has the
     // sequence before "St" arrives because the link keeps the order of the bytes.
-    uint8_t command[cp::kRimuCommandBytes];
-    cp::encodeRimuCommand(cp::RimuCommand{m_config.action, m_config.durationS}, command);
-    m_rimu->write(QByteArray(reinterpret_cast<const char*>(command), sizeof command));
-    m_rimu->setStreamingExpected(true);
-    m_session->appendRaw("rimu/tx", now(), command, sizeof command);
+    m_rimu->startAcquisition(m_config.durationS);  // recorded as rimu/tx through bytesSent
 
     uint8_t st[2];
     cp::encodeJigStart(st, sizeof st);
@@ -228,38 +286,43 @@ void LabRun::takeRimu() {
     if (!m_rimu || !m_session) {
         return;
     }
-    for (LinkBatch& batch : m_rimu->takeBatches()) {
-        for (const RxChunk& chunk : batch.chunks) {
-            m_session->appendRaw("rimu", chunk.rxNs - m_t0, reinterpret_cast<const uint8_t*>(chunk.bytes.constData()),
-                                 static_cast<size_t>(chunk.bytes.size()));
-            m_result.rimuBytes += static_cast<uint64_t>(chunk.bytes.size());
-            m_lastRimuNs = chunk.rxNs - m_t0;
+    RimuIncoming in = m_rimu->take();
+    for (const RxChunk& chunk : in.chunks) {
+        m_session->appendRaw("rimu", chunk.rxNs - m_t0, reinterpret_cast<const uint8_t*>(chunk.bytes.constData()),
+                             static_cast<size_t>(chunk.bytes.size()));
+        m_result.rimuBytes += static_cast<uint64_t>(chunk.bytes.size());
+        m_lastRimuNs = chunk.rxNs - m_t0;
+    }
+    std::vector<SessionSample> samples;
+    samples.reserve(in.items.size());
+    for (const RimuWireItem& it : in.items) {
+        const int64_t t = it.rxNs - m_t0;
+        if (!recordRimuItem(*m_session, it, t, samples, m_result)) {
+            takeRimuFrame(it.frame, t);
         }
-        const auto* items = batch.itemsAs<RimuLegacyItem>();
-        if (items == nullptr) {
-            continue;
-        }
-        std::vector<SessionSample> samples;
-        samples.reserve(items->size());
-        for (const RimuLegacyItem& it : *items) {
-            if (it.item.kind == cp::RimuStreamItemKind::Sample) {
-                samples.push_back(toSessionSample(it.item.sample, it.rxNs - m_t0));
-            } else {
-                ++m_result.slips;
-                const cp::RimuSlip& s = it.item.slip;
-                const bool lost = it.item.kind == cp::RimuStreamItemKind::LostSync;
-                m_session->appendEvent(it.rxNs - m_t0, "rimu", lost ? "lost_sync" : "slip",
-                                       (lost ? tr("no plausible alignment at byte %1")
-                                             : tr("byte slip at %1: %2 bytes skipped, shift %3, %4 samples lost"))
-                                           .arg(s.offset)
-                                           .arg(s.discardedBytes)
-                                           .arg(s.shiftBytes)
-                                           .arg(s.lostSamples)
-                                           .toStdString());
+    }
+    m_result.samples += samples.size();
+    m_session->appendSamples("rimu", samples);
+}
+
+void LabRun::takeRimuFrame(const RimuFrameCopy& frame, int64_t t) {
+    cp::AckMessage ack;
+    cp::LogMessage log;
+    if (frame.decode(ack)) {
+        if (ack.status != static_cast<uint8_t>(cp::FramedAckStatus::Ok)) {
+            const QString text = tr("the RIMU on %1 refused request 0x%2 (status %3)")
+                                     .arg(m_config.rimuPort)
+                                     .arg(ack.messageType, 2, 16, QLatin1Char('0'))
+                                     .arg(ack.status);
+            m_session->appendEvent(t, "rimu", "refused", text.toStdString());
+            if (m_running && ack.messageType == cp::StartMessage::kTypeId) {
+                finish(LabRunOutcome::Failed, text);
             }
         }
-        m_result.samples += samples.size();
-        m_session->appendSamples("rimu", samples);
+    } else if (frame.decode(log)) {
+        m_session->appendEvent(
+            t, "rimu", "log",
+            std::string(reinterpret_cast<const char*>(log.text), std::min<size_t>(log.textLength, sizeof log.text)));
     }
 }
 
@@ -333,8 +396,7 @@ void LabRun::checkEnd() {
     }
     const int64_t t = now();
     if (!m_running) {
-        const bool connected =
-            m_rimu && m_jig && m_rimu->state() == LinkState::Connected && m_jig->state() == LinkState::Connected;
+        const bool connected = linksReady();
         if (connected && m_lastProbeNs != 0 && t - m_lastProbeNs > int64_t{300} * 1'000'000) {
             probeJig();
         }
@@ -347,7 +409,7 @@ void LabRun::checkEnd() {
                 finish(LabRunOutcome::Failed,
                        tr("the devices did not connect within %1 s (RIMU: %2, jig: %3)")
                            .arg(m_config.connectTimeoutMs / 1000)
-                           .arg(m_rimu ? m_rimu->message() : QString(), m_jig ? m_jig->message() : QString()));
+                           .arg(m_rimu ? m_rimu->link().message() : QString(), m_jig ? m_jig->message() : QString()));
             }
         }
         return;
@@ -378,12 +440,7 @@ void LabRun::abort() {
         return;
     }
     if (m_rimu && m_running) {
-        uint8_t stop[cp::kRimuCommandBytes];
-        cp::encodeRimuCommand(cp::RimuCommand{static_cast<uint8_t>(cp::RimuAction::Stop), 0}, stop);
-        m_rimu->write(QByteArray(reinterpret_cast<const char*>(stop), sizeof stop));
-        if (m_session) {
-            m_session->appendRaw("rimu/tx", now(), stop, sizeof stop);
-        }
+        m_rimu->stopAcquisition(true);  // recorded as rimu/tx through bytesSent
     }
     if (m_session) {
         m_session->appendJig(now(), es::jigkind::kAbort, -1, "");

@@ -5,6 +5,7 @@
 /// start the jig, and record the RIMU's samples and the jig's replies with their receive times into a session file
 /// until the jig reports the end (or the run is aborted, or a link is lost — then everything received is kept).
 
+#include "devices/acquire/RimuConnector.hpp"
 #include "devices/link/DeviceLink.hpp"
 #include "devices/session/SessionWriter.hpp"
 
@@ -38,6 +39,9 @@ struct LabRunConfig {
     int connectTimeoutMs = 40000;  ///< both links must be connected by then (Bluetooth may search for 15 s)
     /// After the jig's 'E', how long to wait for the RIMU's remaining samples, ms. Default 3000
     int drainTimeoutMs = 3000;
+    /// The RIMU's protocol detection: a framed Hello, `handshakeTimeoutMs` per attempt (default 300 ms, 2
+    /// attempts); `handshakeAttempts` 0 skips it (legacy at once)
+    RimuConnectorOptions rimu;
     std::map<std::string, std::string> meta;  ///< more meta values (calibrations, parameters, ...)
     std::vector<std::string> notes;           ///< operator notes for the session
 };
@@ -56,10 +60,25 @@ struct LabRunResult {
     uint64_t samples = 0;          ///< RIMU samples recorded
     uint64_t expectedSamples = 0;  ///< fs·T
     uint32_t replies = 0;          ///< jig 'S'/'N'/'E' replies
-    uint32_t slips = 0;            ///< byte slips the RIMU decoder reported (and repaired)
-    uint64_t rimuBytes = 0;        ///< bytes received from the RIMU
-    double seconds = 0.0;          ///< wall time from "St" to the end, s
+    uint32_t slips = 0;       ///< byte slips (legacy) or resynchronisations after garbage (framed) the decoder reported
+    uint32_t lostFrames = 0;  ///< framed: frames the sequence numbers show lost
+    RimuProtocol protocol = RimuProtocol::Unknown;  ///< the RIMU's protocol found by the handshake
+    uint64_t rimuBytes = 0;                         ///< bytes received from the RIMU
+    double seconds = 0.0;                           ///< wall time from "St" to the end, s
 };
+
+/// @brief The session row of a decoded RIMU sample: raw counts by field, the device time and the framed sequence
+/// number when the board sent them (else seq is the legacy packet index).
+/// @param item a RimuWireItem of kind Sample
+/// @param rxNs receive time relative to the session's t0, ns
+SessionSample toSessionSample(const RimuWireItem& item, int64_t rxNs);
+
+/// @brief Records one decoded RIMU item: a sample goes to `samples` (the caller appends them as one batch); a slip,
+/// resync or gap becomes an `events` row and is counted in `result`.
+/// @param rxNs receive time relative to the session's t0, ns
+/// @return false for a Frame item (Ack, Log, Heartbeat, ...), which the caller handles
+bool recordRimuItem(SessionWriter& session, const RimuWireItem& item, int64_t rxNs, std::vector<SessionSample>& samples,
+                    LabRunResult& result);
 
 /// @brief One lab run. Asynchronous (signals), or `runBlocking()` for the command line.
 class LabRun : public QObject {
@@ -92,8 +111,11 @@ signals:
 private:
     void onLinkState(const char* device, LinkState state, const QString& message);
     void takeRimu();
+    void takeRimuFrame(const RimuFrameCopy& frame, int64_t t);
     void takeJig();
     void probeJig();
+    void onRimuReady(RimuProtocol protocol, const QString& reason);
+    bool linksReady() const;
     void beginRun();
     void checkEnd();
     void finish(LabRunOutcome outcome, const QString& message);
@@ -102,7 +124,7 @@ private:
     LabRunConfig m_config;
     uint16_t m_rateHz = 0;
     std::unique_ptr<SessionWriter> m_session;
-    std::unique_ptr<DeviceLink> m_rimu;
+    std::unique_ptr<RimuConnector> m_rimu;
     std::unique_ptr<DeviceLink> m_jig;
     QTimer m_timer;  // connect timeout, end timeout, drain
     int64_t m_t0 = 0;

@@ -10,4 +10,5 @@ target_sources(rimu_devices PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/StreamDecoder.hpp ${CMAKE_CURRENT_LIST_DIR}/StreamDecoder.cpp
   ${CMAKE_CURRENT_LIST_DIR}/DeviceLink.hpp ${CMAKE_CURRENT_LIST_DIR}/DeviceLink.cpp
   ${CMAKE_CURRENT_LIST_DIR}/LinkWorker.hpp ${CMAKE_CURRENT_LIST_DIR}/LinkWorker.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/ProtocolDecoders.hpp ${CMAKE_CURRENT_LIST_DIR}/ProtocolDecoders.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/ProtocolDecoders.hpp ${CMAKE_CURRENT_LIST_DIR}/ProtocolDecoders.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/RimuWireDecoder.hpp ${CMAKE_CURRENT_LIST_DIR}/RimuWireDecoder.cpp)

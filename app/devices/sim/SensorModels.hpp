@@ -101,9 +101,11 @@ struct LsmParams {
                      0.0,
                      Vec3{1000.0, 1000.0, 1000.0},
                      1.0 / static_cast<double>(core::protocol::kLsmGyroLsbPerDps)};
-    /// Acc, g. Defaults: bias (−20, 15, 20) mg (zero-g level, datasheet ±40 mg), 0.5 mg/°C, scale 0.5 %,
-    /// cross-axis 0.3 %, noise 3 mg with 25 ms correlation, lsb 0.244 mg, range ±8 g.
-    TriadParams acc{Vec3{-0.02, 0.015, 0.02},
+    /// Acc, g. Defaults: bias (18, 17, 4) mg (zero-g level, datasheet ±40 mg): the lab's board reads
+    /// (−22, 4, 1008) mg at rest on the jig, of which the default jig tilt and mount (MountParams) make
+    /// (−40, −13, 1004) mg — the bias is the rest, so that tilt and bias together give the board's reading;
+    /// 0.5 mg/°C, scale 0.5 %, cross-axis 0.3 %, noise 3 mg with 25 ms correlation, lsb 0.244 mg, range ±8 g.
+    TriadParams acc{Vec3{0.018, 0.017, 0.004},
                     Vec3{0.0005, -0.0004, 0.0005},
                     Vec3{0.0, 0.0, 0.0},
                     Vec3{0.005, -0.004, 0.006},
@@ -159,9 +161,12 @@ struct BnoFusionParams {
 
 /// @brief BNO055 in NDOF fusion mode (acc ±4 g, gyro ±2000 °/s, mag 20 Hz).
 struct BnoParams {
-    /// Acc, g. Defaults: bias (−40, −35, −25) mg (after the chip's own calibration; the lab's board reads this
-    /// order), scale 0.3 %, noise 4 mg white, lsb 0.01 m/s², range ±4 g.
-    TriadParams acc{Vec3{-0.04, -0.035, -0.025},
+    /// Acc, g. Defaults: bias (0, −8, −5) mg (after the chip's own calibration). The lab's board reads
+    /// (−45, −36, 994) mg at rest on the jig (physical, i.e. the host formula's value / 0.9577), and the default jig
+    /// tilt and mount alone give (−46, −29, 999) mg: the BNO055 reading is almost all tilt, as MountParams says.
+    /// (A bias of the whole reading on top of the tilt counted the tilt twice: 1.7× the board's static offset, and
+    /// a tilt error that turns with the board.) Scale 0.3 %, noise 4 mg white, lsb 0.01 m/s², range ±4 g.
+    TriadParams acc{Vec3{0.0, -0.008, -0.005},
                     Vec3{0.0003, 0.0003, 0.0003},
                     Vec3{0.0, 0.0, 0.0},
                     Vec3{0.003, -0.002, 0.003},
@@ -185,9 +190,11 @@ struct BnoParams {
                      0.0,
                      Vec3{2000.0, 2000.0, 2000.0},
                      1.0 / static_cast<double>(core::protocol::kBnoGyroLsbPerDps)};
-    /// Mag, µT. Defaults: residual hard iron 1 µT (the chip calibrates itself), soft iron 1 %, noise 0.5 µT (the
-    /// lab's board), output rate 20 Hz (NDOF), lsb 1/16 µT, range ±1300 µT.
-    TriadParams mag{Vec3{1.0, -0.8, 1.2},
+    /// Mag, µT. Defaults: residual hard iron 0.3 µT per axis (the chip calibrates itself), soft iron 1 %, noise
+    /// 0.5 µT (the lab's board), output rate 20 Hz (NDOF), lsb 1/16 µT, range ±1300 µT. The residual iron is what
+    /// the lab's slow-range run allows: its field magnitude varies by 2.5 % (sd) over all orientations, of which the
+    /// 0.5 µT noise makes 2.1 %, leaving ≈ 0.35 µT for hard and soft iron (1–1.2 µT per axis gave 5.3 %).
+    TriadParams mag{Vec3{0.3, -0.25, 0.35},
                     Vec3{0.0, 0.0, 0.0},
                     Vec3{0.0, 0.0, 0.0},
                     Vec3{0.01, -0.008, 0.012},

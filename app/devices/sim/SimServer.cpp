@@ -3,6 +3,8 @@
 
 #include <QCoreApplication>
 
+#include <algorithm>
+
 namespace rimu::devices::sim {
 
 SimServer::SimServer(SimClock clock, QObject* parent) : QObject(parent), m_clock(clock) {
@@ -33,7 +35,11 @@ bool SimServer::addDevice(const QString& name, SimDevice& device) {
         d->hostClosed();
         emit clientChanged(name, false);
     });
-    m_entries.push_back(Entry{name, d, std::move(pty)});
+    Entry entry;
+    entry.name = name;
+    entry.device = d;
+    entry.pty = std::move(pty);
+    m_entries.push_back(std::move(entry));
     return true;
 }
 
@@ -58,6 +64,43 @@ void SimServer::stop() {
     }
 }
 
+SimServer::Entry* SimServer::find(const QString& name) {
+    for (Entry& e : m_entries) {
+        if (e.name == name) {
+            return &e;
+        }
+    }
+    return nullptr;
+}
+
+bool SimServer::injectToHost(const QString& name, const QByteArray& bytes) {
+    Entry* e = find(name);
+    if (e == nullptr) {
+        return false;
+    }
+    e->inject += bytes;
+    return true;
+}
+
+bool SimServer::dropToHost(const QString& name, qint64 count) {
+    Entry* e = find(name);
+    if (e == nullptr) {
+        return false;
+    }
+    e->dropBytes += std::max<qint64>(0, count);
+    return true;
+}
+
+bool SimServer::disconnectDevice(const QString& name) {
+    Entry* e = find(name);
+    if (e == nullptr) {
+        return false;
+    }
+    e->gone = true;
+    e->pty->close();
+    return true;
+}
+
 void SimServer::tick() {
     if (m_inTick) {
         return;  // a signal emitted while serving (readyRead from a write) must not re-enter
@@ -65,12 +108,25 @@ void SimServer::tick() {
     m_inTick = true;
     const double t = m_clock.now();
     for (Entry& e : m_entries) {
-        e.device->advanceTo(t);
+        e.device->advanceTo(t);  // a vanished device still runs (the jig under the RIMU keeps moving)
+        if (e.gone) {
+            static_cast<void>(e.device->readAvailable());
+            continue;
+        }
         const QByteArray in = e.pty->readAll();
         if (!in.isEmpty()) {
             e.device->write(in);
         }
-        const QByteArray out = e.device->readAvailable();
+        QByteArray out = e.device->readAvailable();
+        if (e.dropBytes > 0 && !out.isEmpty()) {
+            const qint64 n = std::min<qint64>(e.dropBytes, out.size());
+            out.remove(0, n);
+            e.dropBytes -= n;
+        }
+        if (!e.inject.isEmpty()) {
+            out += e.inject;
+            e.inject.clear();
+        }
         if (!out.isEmpty()) {
             e.pty->write(out);
         }

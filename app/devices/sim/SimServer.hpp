@@ -44,6 +44,17 @@ public:
     /// @brief Simulated time now, s.
     double now() const { return m_clock.now(); }
 
+    // Fault hooks (tests, demonstrations): what a flaky cable or radio link does to the device's output.
+    /// @brief Sends `bytes` to device `name`'s client at the next tick, after what the device sent by then (noise).
+    /// @return false when there is no such device
+    bool injectToHost(const QString& name, const QByteArray& bytes);
+    /// @brief Discards the next `count` bytes device `name` sends to its client (lost bytes).
+    /// @return false when there is no such device
+    bool dropToHost(const QString& name, qint64 count);
+    /// @brief Closes device `name`'s pseudo-terminal (the device vanishes: its client sees a hang-up); the others
+    /// go on. @return false when there is no such device
+    bool disconnectDevice(const QString& name);
+
 signals:
     /// @brief A client opened or closed a device's pseudo-terminal.
     void clientChanged(const QString& name, bool connected);
@@ -53,7 +64,12 @@ private:
         QString name;
         SimDevice* device = nullptr;
         std::unique_ptr<PseudoTerminal> pty;
+        QByteArray inject;     // noise to send after the device's next output
+        qint64 dropBytes = 0;  // device bytes still to discard
+        bool gone = false;     // disconnectDevice(): no more serving
     };
+
+    Entry* find(const QString& name);
 
     void tick();
 

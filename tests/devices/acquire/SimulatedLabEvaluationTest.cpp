@@ -64,7 +64,7 @@ TEST(SimulatedLab, SlowRangeEvaluatesLikeTheRealRecording) {
             std::printf("scenario %u %-9s mean KTE %.3f  mean RMSE %.3f  lag %d\n", scenario, filter, e.metrics.meanKte,
                         e.metrics.meanRmse, e.lag);
             EXPECT_GT(e.metrics.meanKte, 0.1) << filter;
-            EXPECT_LT(e.metrics.meanKte, 6.0) << filter;
+            EXPECT_LT(e.metrics.meanKte, 3.5) << filter;
         }
     }
 }

@@ -17,3 +17,7 @@ target_compile_features(DeviceLinkTest PRIVATE cxx_std_17)
 rimu_add_test(NAME LinkThroughputBench SOURCES LinkThroughputBench.cpp LinkTestSupport.hpp
   LIBS rimu::devices LABELS slow ENV QT_QPA_PLATFORM=offscreen TIMEOUT 300)
 target_compile_features(LinkThroughputBench PRIVATE cxx_std_17)
+
+# The RIMU decoder stage of both protocols (framed sample assembly, gaps, resyncs, the switch to legacy).
+rimu_add_test(NAME RimuWireDecoderTest GTEST SOURCES RimuWireDecoderTest.cpp LIBS rimu::devices LABELS unit)
+target_compile_features(RimuWireDecoderTest PRIVATE cxx_std_17)
