@@ -98,10 +98,22 @@ TEST(GyroFit, ConfidenceIntervalsHaveTheirNominalCoverage) {
     options.maxClockError = 0.0;
     const int runs = 40;
     int slopeHits = 0, gainHits = 0, biasHits = 0, rampHits = 0;
+    // The 50 % interval of the same fit: slopeCi95 · t(0.75, ν) / t(0.975, ν), ν = points − 2, in closed form for ν = 1
+    // (Cauchy: t(0.75) = 1) and ν = 2 (t(0.75) = √(2/3)); t(0.975, ν) from tables (12.706…, 4.3027…). It must cover
+    // about half of the runs: intervals too wide (or too narrow) by a factor 3 move that share to ~80 % (~20 %).
+    const auto fiftyOverNinetyFive = [](uint32_t points) {
+        return points == 3U ? 1.0 / 12.706204736174705 : std::sqrt(2.0 / 3.0) / 4.302652729749464;
+    };
+    int slopeHalfHits = 0;
     for (int i = 0; i < runs; ++i) {
         spec.seed = static_cast<uint32_t>(100 + i);
         const GyroFitResult f = fitGyroSpeedSteps(simulateSpeedSteps(spec), streams::kLsmGyr, options);
+        ASSERT_TRUE(f.fits[1].points == 3U || f.fits[1].points == 4U) << f.fits[1].points;
         slopeHits += std::fabs(f.fits[1].slope - spec.slope.y) <= f.fits[1].slopeCi95 ? 1 : 0;
+        slopeHalfHits +=
+            std::fabs(f.fits[1].slope - spec.slope.y) <= f.fits[1].slopeCi95 * fiftyOverNinetyFive(f.fits[1].points)
+                ? 1
+                : 0;
         gainHits += std::fabs(f.calibration.gain.y - 1.0 / 0.85) <= f.gainCi95.y ? 1 : 0;
         biasHits += std::fabs(f.calibration.bias.y - spec.bias.y) <= f.biasCi95.y ? 1 : 0;
         rampHits += std::fabs(f.rampAccelerationDps2 - 360.0) <= f.rampAccelerationCi95 ? 1 : 0;
@@ -112,7 +124,9 @@ TEST(GyroFit, ConfidenceIntervalsHaveTheirNominalCoverage) {
     EXPECT_GE(gainHits, 34);
     EXPECT_GE(biasHits, 34);
     EXPECT_GE(rampHits, 34);
-    EXPECT_LE(slopeHits, 40);
+    // Binomial(40, 0.5): σ ≈ 3.2; ±3σ.
+    EXPECT_GE(slopeHalfHits, 10);
+    EXPECT_LE(slopeHalfHits, 30);
 }
 
 TEST(GyroFit, WithoutRestTheBiasIsTheFitOffset) {

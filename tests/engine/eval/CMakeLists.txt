@@ -21,9 +21,12 @@ set(_synth "${_synth_dir}/synthetic_run.mat")
 add_test(NAME rimu_bench_fixture COMMAND WriteSyntheticJigRun "${_synth_dir}")
 set_tests_properties(rimu_bench_fixture PROPERTIES FIXTURES_SETUP rimu_bench_synthetic LABELS integration)
 
-add_test(NAME rimu_bench_list_filters COMMAND rimu bench --list-filters)
-set_tests_properties(rimu_bench_list_filters PROPERTIES LABELS integration
-  PASS_REGULAR_EXPRESSION "^bno\nmadgwick\nmahony\ncf\nmekf\nvqf\n")
+# Output checks run through ExpectOutput.cmake: ctest's PASS_REGULAR_EXPRESSION alone ignores the exit status.
+set(_out "${CMAKE_CURRENT_SOURCE_DIR}/ExpectOutput.cmake")
+add_test(NAME rimu_bench_list_filters
+         COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:rimu>;bench;--list-filters"
+                 "-DEXPECT=^bno\nmadgwick\nmahony\ncf\nmekf\nvqf\n" -P ${_out})
+set_tests_properties(rimu_bench_list_filters PROPERTIES LABELS integration)
 
 set(_check "${CMAKE_CURRENT_SOURCE_DIR}/CheckBenchJson.cmake")
 set(_fail "${CMAKE_CURRENT_SOURCE_DIR}/ExpectFailure.cmake")
@@ -33,9 +36,10 @@ add_test(NAME rimu_bench_json_file_default_profile
          COMMAND ${CMAKE_COMMAND} -DRIMU=$<TARGET_FILE:rimu> -DFILE=${_synth} -DPROFILE=default
                  "-DARGS=--profile;default;--scenario;iv;--filters;madgwick,mekf;--set;madgwick.beta=0.1"
                  -DOUT=${_synth_dir}/bench.json -P ${_check})
-add_test(NAME rimu_bench_table COMMAND rimu bench ${_synth} --filters bno,madgwick --scenario 1)
-set_tests_properties(rimu_bench_table PROPERTIES
-  PASS_REGULAR_EXPRESSION "filter +KTE yaw° +roll° +pitch° +mean KTE° +mean RMSE° +lag\nbno +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +-4\nmadgwick ")
+add_test(NAME rimu_bench_table
+         COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:rimu>;bench;${_synth};--filters;bno,madgwick;--scenario;1"
+                 "-DEXPECT=filter +KTE yaw° +roll° +pitch° +mean KTE° +mean RMSE° +lag\nbno +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +-4\nmadgwick "
+                 -P ${_out})
 set(_cli_tests rimu_bench_json_keys rimu_bench_json_file_default_profile rimu_bench_table)
 # A bad option or value: non-zero exit and a message that names it.
 function(rimu_bench_rejects name expect)
@@ -61,9 +65,10 @@ set_tests_properties(${_cli_tests} PROPERTIES FIXTURES_REQUIRED rimu_bench_synth
 
 # The same on the shared slow-range recording when it is there: §11 in the table (Madgwick, exact to 4 decimals).
 if(EXISTS "${RIMU_SHARED_DATASETS}/rimu/slow_range_data.mat")
-  add_test(NAME rimu_bench_slow_range_table COMMAND rimu bench "${RIMU_SHARED_DATASETS}/rimu/slow_range_data.mat")
-  set_tests_properties(rimu_bench_slow_range_table PROPERTIES LABELS integration
-    PASS_REGULAR_EXPRESSION "madgwick +1\\.8518 +0\\.8335 +1\\.4882 +1\\.3911 +1\\.1685 +-47\n")
+  add_test(NAME rimu_bench_slow_range_table
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:rimu>;bench;${RIMU_SHARED_DATASETS}/rimu/slow_range_data.mat"
+                   "-DEXPECT=madgwick +1\\.8518 +0\\.8335 +1\\.4882 +1\\.3911 +1\\.1685 +-47\n" -P ${_out})
+  set_tests_properties(rimu_bench_slow_range_table PROPERTIES LABELS integration)
   add_test(NAME rimu_bench_slow_range_json
            COMMAND ${CMAKE_COMMAND} -DRIMU=$<TARGET_FILE:rimu> -DFILE=${RIMU_SHARED_DATASETS}/rimu/slow_range_data.mat
                    -DPROFILE=dissertation -P ${_check})
@@ -89,11 +94,14 @@ add_test(NAME rimu_analyze_static_json
                  "-DKEYS=recordings/0/filters/madgwick/kte_deg;recordings/0/filters/madgwick/rmse_deg;recordings/0/filters/madgwick/std_deg;recordings/0/filters/bno/samples;recordings/0/steps/9/nominal_deg;recordings/0/filters/mahony/params/mahony.kp"
                  "-DSTRINGS=analysis=static;profile=default;parameter_set=mid;recordings/0/step_source=rest detection"
                  -P ${_an_check})
+# The BNO055 is the truth and nine of the ten rests stop 1° short: |e| is 1° on 90 % of the counted samples and 0
+# on the rest, so KTE = √(0.9² + 0.09) = RMSE = √0.9 = 0.9487° and σ = √(0.9·0.1) = 0.3000° (the rest detection may
+# count a step one sample short or long: ±0.0002°).
 add_test(NAME rimu_analyze_static_table
-         COMMAND rimu analyze static ${_an_dir}/static_rests.mat --profile default --mag-cal ${_an_dir}/unit_cal.csv
-                 --count-seconds 5 --filters bno,madgwick)
-set_tests_properties(rimu_analyze_static_table PROPERTIES
-  PASS_REGULAR_EXPRESSION "filter +yaw KTE° +RMSE° +σ° +samples\nbno +0\\.94[0-9]+ +0\\.94[0-9]+ +0\\.[23][0-9]+ +[0-9]+\nmadgwick ")
+         COMMAND ${CMAKE_COMMAND}
+                 "-DCMD=$<TARGET_FILE:rimu>;analyze;static;${_an_dir}/static_rests.mat;--profile;default;--mag-cal;${_an_dir}/unit_cal.csv;--count-seconds;5;--filters;bno,madgwick"
+                 "-DEXPECT=filter +yaw KTE° +RMSE° +σ° +samples\nbno +0\\.948[5-8] +0\\.948[5-8] +0\\.(299|300)[0-9] +[0-9]+\nmadgwick "
+                 -P ${_out})
 add_test(NAME rimu_analyze_longterm_json
          COMMAND ${CMAKE_COMMAND} -DRIMU=$<TARGET_FILE:rimu>
                  "-DARGS=longterm;${_an_dir}/longterm.mat;--profile;default;${_an_cal};--short-window;2;--long-window;20;--drift-first;20:40;--drift-second;80:100;--params;slow;--filters;bno,madgwick"

@@ -95,6 +95,10 @@ TEST(JigEvaluation, FiltersOnIdealSensorsScoreWell) {
     for (const std::string& name : JigEvaluation::filterNames()) {
         const FilterEvaluation r = ev.evaluate(name);
         EXPECT_LT(r.metrics.meanKte, 1.0) << name;  // 0.06 (bno) … 0.65 (cf) with the sensor noise
+        if (name == "bno") {
+            // the BNO055 quaternion is the truth, shifted: after the lag it scores as well as the clock resolves
+            EXPECT_LT(r.metrics.meanKte, 0.1) << name;
+        }
         EXPECT_LE(std::abs(r.lag), 10) << name;
         EXPECT_EQ(r.filter, name);
     }

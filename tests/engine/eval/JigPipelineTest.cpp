@@ -173,6 +173,7 @@ TEST(JigRate, MagnitudeOfBothMotors) {
         p.push_back(-40.0 * t.back());
     }
     const std::vector<double> w = jigRateMagnitude(t, b, p);
+    ASSERT_EQ(w.size(), t.size());
     for (double x : w) {
         EXPECT_NEAR(x, 50.0, 1e-9);
     }

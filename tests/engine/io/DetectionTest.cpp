@@ -75,8 +75,10 @@ TEST(Detection, LabRecordingsGoToTheLabImporter) {
     for (const std::string& p : {path, renamed}) {
         const Recording r = loadRecording(p);
         EXPECT_EQ(r.kind, RecordingKind::JigRun) << p;
-        EXPECT_TRUE(r.jig.has_value()) << p;
-        EXPECT_GT(r.size(), 0u) << p;
+        ASSERT_TRUE(r.jig.has_value()) << p;
+        // ../shared/datasets/README.md: the slow range is 75 s at 100 Hz with 56 jig commands.
+        EXPECT_EQ(r.size(), 7500u) << p;
+        EXPECT_EQ(r.jig->commands.size(), 56u) << p;
     }
 }
 

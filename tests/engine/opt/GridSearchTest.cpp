@@ -291,6 +291,7 @@ TEST(GridSearch, RejectsBadInput) {
     EXPECT_THROW(gridSearch(ParameterSpace{{"a"}, {0.0}, {1.0}}, {1e-9}, cost), InputError);  // too many points
     try {
         gridSearch(ParameterSpace{{"cf.crossover"}, {1.0}, {0.5}}, {0.1}, cost);
+        ADD_FAILURE() << "no error for a lower bound above the upper one";
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("cf.crossover"), std::string::npos) << e.what();
     }

@@ -186,6 +186,10 @@ TEST(Nlopt, DeterministicForTheSameSettings) {
     o.seed = 4;
     const OptimizationResult a = nloptMinimize(box3(), quadratic3, o);
     const OptimizationResult b = nloptMinimize(box3(), quadratic3, o);
+    // Two empty runs would be "identical" too: the run must have done its work.
+    ASSERT_GT(a.curve.size(), 10u);
+    EXPECT_EQ(static_cast<int>(a.curve.size()), a.evaluations);
+    EXPECT_LT(a.bestCost, a.curve.front().second);  // it moved downhill from its start
     ASSERT_EQ(a.curve.size(), b.curve.size());
     for (size_t i = 0; i < a.curve.size(); ++i) {
         EXPECT_EQ(a.curve[i].first, b.curve[i].first);

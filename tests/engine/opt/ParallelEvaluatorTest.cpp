@@ -137,6 +137,7 @@ TEST(ParallelEvaluator, ThreadCounts) {
     EXPECT_THROW(resolveThreads(257, "--threads"), InputError);
     try {
         resolveThreads(-3, "--threads");
+        ADD_FAILURE() << "no error for -3 threads";
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("--threads"), std::string::npos);
     }

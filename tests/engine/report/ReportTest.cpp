@@ -8,6 +8,7 @@
 #include "engine/report/ReportRender.hpp"
 
 #include <QApplication>
+#include <QColor>
 #include <QDir>
 #include <QFile>
 #include <QImage>
@@ -35,6 +36,25 @@ protected:
         return ReportToolTest::rimu(args, nullptr, err);
     }
 };
+
+/// The number of primary hues (the dominant channel of clearly coloured pixels: red, green or blue) in `image`. A
+/// blank page, or axes and text alone (black and grey), have none; the report's plots draw each axis in its own
+/// colour.
+int primaryHues(const QImage& image) {
+    bool seen[3] = {false, false, false};
+    for (int y = 0; y < image.height(); ++y) {
+        for (int x = 0; x < image.width(); ++x) {
+            const QColor c = image.pixelColor(x, y);
+            const int ch[3] = {c.red(), c.green(), c.blue()};
+            const int hi = std::max({ch[0], ch[1], ch[2]});
+            const int lo = std::min({ch[0], ch[1], ch[2]});
+            if (hi - lo > 25) {
+                seen[std::max_element(ch, ch + 3) - ch] = true;
+            }
+        }
+    }
+    return int(seen[0]) + int(seen[1]) + int(seen[2]);
+}
 
 /// The numbers of the row of `filter` in the table of class `table`: yaw, roll, pitch, mean.
 std::vector<double> tableRow(const QString& html, const QString& table, const QString& filter) {
@@ -66,6 +86,38 @@ TEST_F(ReportTest, ContentMatchesAnIndependentComputation) {
         const ReportFilterResult& r = report.recordings[0].filters[f];
         const FilterEvaluation plain = ev.evaluate(report.filters[f]);
         EXPECT_DOUBLE_EQ(r.evaluation.metrics.meanKte, plain.metrics.meanKte);
+        // KTE per axis from the counted errors, straight from §5.5: √(mean(|e|)² + var(e)), var with N − 1.
+        double kteSum = 0.0;
+        for (int a = 0; a < 3; ++a) {
+            double sum = 0.0, sumAbs = 0.0;
+            size_t m = 0;
+            for (size_t k = 0; k < r.evaluation.errorsDeg.size(); ++k) {
+                if (r.evaluation.counted[k] != 0) {
+                    const double v = a == 0 ? r.evaluation.errorsDeg[k].x
+                                            : (a == 1 ? r.evaluation.errorsDeg[k].y : r.evaluation.errorsDeg[k].z);
+                    sum += v;
+                    sumAbs += std::fabs(v);
+                    ++m;
+                }
+            }
+            ASSERT_GT(m, 1U);
+            const double mean = sum / static_cast<double>(m);
+            double d2 = 0.0;
+            for (size_t k = 0; k < r.evaluation.errorsDeg.size(); ++k) {
+                if (r.evaluation.counted[k] != 0) {
+                    const double v = a == 0 ? r.evaluation.errorsDeg[k].x
+                                            : (a == 1 ? r.evaluation.errorsDeg[k].y : r.evaluation.errorsDeg[k].z);
+                    d2 += (v - mean) * (v - mean);
+                }
+            }
+            const double meanAbs = sumAbs / static_cast<double>(m);
+            const double kte = std::sqrt(meanAbs * meanAbs + d2 / static_cast<double>(m - 1));
+            const double reported = a == 0 ? r.evaluation.metrics.kte.x
+                                           : (a == 1 ? r.evaluation.metrics.kte.y : r.evaluation.metrics.kte.z);
+            EXPECT_NEAR(reported, kte, 1e-9 * (1.0 + kte)) << report.filters[f] << " axis " << a;
+            kteSum += kte;
+        }
+        EXPECT_NEAR(r.evaluation.metrics.meanKte, kteSum / 3.0, 1e-9 * (1.0 + kteSum));
         // Median and quartile count of the counted yaw errors, by sorting.
         std::vector<double> yaw;
         for (size_t k = 0; k < r.evaluation.errorsDeg.size(); ++k) {
@@ -104,9 +156,9 @@ TEST_F(ReportTest, ContentMatchesAnIndependentComputation) {
     for (size_t i = 0; i < 4; ++i) {
         EXPECT_EQ(images[i].width(), kReportFigureWidth) << i;
         EXPECT_EQ(images[i].height(), heights[i]) << i;
-        // Not a blank image: the plot drew lines in more than one colour.
+        // Not a blank image: the plot drew lines (or boxes) in more than one colour.
         EXPECT_FALSE(images[i].isNull());
-        EXPECT_NE(images[i].pixel(kReportFigureWidth / 2, heights[i] / 2), 0U);
+        EXPECT_GE(primaryHues(images[i]), 2) << i;
     }
     EXPECT_TRUE(html.contains(QStringLiteral("rimu 9.9")));
     EXPECT_TRUE(html.contains(QStringLiteral("madgwick.beta = ")));
