@@ -10,6 +10,7 @@
 //                         [--drift-ppm PPM] [--latency-ms MS] [--dipole T,D,M[,V]]... [--legacy-firmware] [--no-reset]
 //                         [--legacy-rimu]
 #include "cli/Command.hpp"
+#include "cli/Interrupt.hpp"
 #include "devices/profile/MotionProfile.hpp"
 #include "devices/profile/ProfileScript.hpp"
 #include "devices/sim/SimLab.hpp"
@@ -23,13 +24,9 @@
 #include <QCommandLineParser>
 #include <QCoreApplication>
 #include <QElapsedTimer>
-#include <QSocketNotifier>
-
-#include <sys/socket.h>
-#include <unistd.h>
+#include <QTimer>
 
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <vector>
 
@@ -115,15 +112,6 @@ QString replyText(const QByteArray& bytes) {
     return s.trimmed();
 }
 
-// SIGINT/SIGTERM → a byte on a socket pair → quit the event loop (a handler may only write()).
-int g_signalFd[2] = {-1, -1};
-
-extern "C" void onSignal(int) {
-    const char b = 1;
-    const ssize_t n = ::write(g_signalFd[1], &b, 1);
-    (void)n;
-}
-
 int serve(const QString& which, sim::SimLab& lab, sim::SimulatedRimu& rimuAlone, double speed, Io& io) {
     sim::SimServer server(sim::SimClock::realTime(speed));
     const bool jig = which != QLatin1String("rimu");
@@ -138,23 +126,15 @@ int serve(const QString& which, sim::SimLab& lab, sim::SimulatedRimu& rimuAlone,
         io.err << "rimu sim: " << server.errorString() << "\n";
         return kFailure;
     }
-    if (::socketpair(AF_UNIX, SOCK_STREAM, 0, g_signalFd) != 0) {
-        io.err << "rimu sim: " << tr("cannot install the signal handler") << "\n";
-        return kFailure;
-    }
-    QSocketNotifier notifier(g_signalFd[0], QSocketNotifier::Read);
-    QObject::connect(&notifier, &QSocketNotifier::activated, [] {
-        char b = 0;
-        const ssize_t n = ::read(g_signalFd[0], &b, 1);
-        (void)n;
-        QCoreApplication::quit();
+    // SIGINT/SIGTERM end the serving loop (polled: a signal handler may only set a flag).
+    InterruptGuard interrupt;
+    QTimer poll;
+    QObject::connect(&poll, &QTimer::timeout, [] {
+        if (InterruptGuard::raised()) {
+            QCoreApplication::quit();
+        }
     });
-    struct sigaction sa {};
-    sa.sa_handler = onSignal;
-    sigemptyset(&sa.sa_mask);
-    sa.sa_flags = SA_RESTART;
-    sigaction(SIGINT, &sa, nullptr);
-    sigaction(SIGTERM, &sa, nullptr);
+    poll.start(50);
 
     if (jig) {
         io.out << "jig: " << server.slavePath(QStringLiteral("jig")) << "\n";
@@ -167,10 +147,6 @@ int serve(const QString& which, sim::SimLab& lab, sim::SimulatedRimu& rimuAlone,
     server.start();
     QCoreApplication::exec();
     server.stop();
-    signal(SIGINT, SIG_DFL);
-    signal(SIGTERM, SIG_DFL);
-    ::close(g_signalFd[0]);
-    ::close(g_signalFd[1]);
     return 0;
 }
 
