@@ -18,3 +18,4 @@ add_test(NAME core_benchmarks_full
 set_tests_properties(core_benchmarks_full PROPERTIES LABELS slow TIMEOUT 1800)
 
 add_subdirectory(devices)
+add_subdirectory(widgets)
