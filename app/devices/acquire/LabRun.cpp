@@ -295,14 +295,23 @@ void LabRun::takeRimu() {
     }
     std::vector<SessionSample> samples;
     samples.reserve(in.items.size());
+    auto flushSamples = [&] {
+        m_result.samples += samples.size();
+        m_session->appendSamples("rimu", samples);
+        samples.clear();
+    };
     for (const RimuWireItem& it : in.items) {
         const int64_t t = it.rxNs - m_t0;
         if (!recordRimuItem(*m_session, it, t, samples, m_result)) {
+            // A frame may end the run (a refused Start), which closes the session: what came before it is kept.
+            flushSamples();
             takeRimuFrame(it.frame, t);
+            if (!m_session) {
+                return;
+            }
         }
     }
-    m_result.samples += samples.size();
-    m_session->appendSamples("rimu", samples);
+    flushSamples();
 }
 
 void LabRun::takeRimuFrame(const RimuFrameCopy& frame, int64_t t) {

@@ -163,12 +163,16 @@ QByteArray RimuConnector::startAcquisition(uint16_t durationS) {
         cp::encodeRimuCommand(cp::RimuCommand{m_action, durationS}, command);
         bytes = QByteArray(reinterpret_cast<const char*>(command), sizeof command);
     } else if (m_protocol == RimuProtocol::Framed) {
+        // A board may still be streaming for an earlier connection (it answers a Start with Busy): Stop first.
+        cp::StopMessage stop;
+        uint8_t frame[cp::kFramedMaxFrameBytes];
+        uint16_t n = m_sender.encode(stop, nowMs() * 1000U, frame, sizeof frame);
+        bytes = QByteArray(reinterpret_cast<const char*>(frame), n);
         cp::StartMessage start;
         start.action = m_action;
         start.durationMs = uint32_t{durationS} * 1000U;
-        uint8_t frame[cp::kFramedMaxFrameBytes];
-        const uint16_t n = m_sender.encode(start, nowMs() * 1000U, frame, sizeof frame);
-        bytes = QByteArray(reinterpret_cast<const char*>(frame), n);
+        n = m_sender.encode(start, nowMs() * 1000U, frame, sizeof frame);
+        bytes += QByteArray(reinterpret_cast<const char*>(frame), n);
     }
     if (!bytes.isEmpty()) {
         send(bytes);
