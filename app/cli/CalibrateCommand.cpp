@@ -6,13 +6,13 @@
 #include "cli/CliSupport.hpp"
 #include "cli/Command.hpp"
 #include "engine/Errors.hpp"
+#include "engine/calib/CalibrationJson.hpp"
 #include "engine/calib/GyroFit.hpp"
 #include "engine/calib/MagFit.hpp"
 #include "engine/io/Import.hpp"
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
-#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QSaveFile>
@@ -32,8 +32,6 @@ QString qs(const std::string& s) { return QString::fromStdString(s); }
 constexpr int kInputError = 1;
 constexpr int kUsageError = 2;
 
-QJsonArray array(const Vec3& v) { return QJsonArray{number(v.x), number(v.y), number(v.z)}; }
-
 QString vec(const Vec3& v, int precision) {
     return QStringLiteral("%1 %2 %3")
         .arg(v.x, 11, 'f', precision)
@@ -46,77 +44,28 @@ const char* axisName(uint8_t a) { return a == 0 ? "x" : (a == 1 ? "y" : "z"); }
 /// Which stream a --sensor value selects; empty with `error` set when the sensor has no such stream.
 std::string streamFor(const QString& kind, const QString& sensor, const engine::Recording& recording, QString& error) {
     const bool mag = kind == QLatin1String("mag");
+    const engine::CalibrationKind calibration = mag ? engine::CalibrationKind::Mag : engine::CalibrationKind::Gyro;
     if (sensor.isEmpty()) {
-        // The RIMU's own sensors first, then a single-IMU file (BROAD, CSV), then the BNO055.
-        const char* order[] = {mag ? engine::streams::kLisMag : engine::streams::kLsmGyr,
-                               mag ? engine::streams::kImuMag : engine::streams::kImuGyr,
-                               mag ? engine::streams::kBnoMag : engine::streams::kBnoGyr};
-        for (const char* key : order) {
-            if (recording.stream(key) != nullptr) {
-                return key;
-            }
+        std::string key = engine::findCalibrationStream(recording, calibration, sensor);
+        if (key.empty()) {
+            error = mag ? tr("%1: no magnetometer stream (lis3mdl, imu or bno055)").arg(qs(recording.path))
+                        : tr("%1: no gyroscope stream (lsm6ds33, imu or bno055)").arg(qs(recording.path));
         }
-        error = mag ? tr("%1: no magnetometer stream (lis3mdl, imu or bno055)").arg(qs(recording.path))
-                    : tr("%1: no gyroscope stream (lsm6ds33, imu or bno055)").arg(qs(recording.path));
-        return {};
+        return key;
+    }
+    // A named sensor selects its one stream; when the file lacks it, the fit names the missing stream.
+    const std::vector<std::string> candidates = engine::calibrationStreamCandidates(calibration, sensor);
+    if (!candidates.empty()) {
+        return candidates.front();
     }
     if (sensor == QLatin1String("lis3mdl")) {
-        if (!mag) {
-            error = tr("--sensor lis3mdl: the LIS3MDL is a magnetometer; use lsm6ds33 or bno055 for gyro");
-            return {};
-        }
-        return engine::streams::kLisMag;
+        error = tr("--sensor lis3mdl: the LIS3MDL is a magnetometer; use lsm6ds33 or bno055 for gyro");
+    } else if (sensor == QLatin1String("lsm6ds33")) {
+        error = tr("--sensor lsm6ds33: the LSM6DS33 has no magnetometer; use lis3mdl or bno055 for mag");
+    } else {
+        error = tr("--sensor must be lis3mdl, bno055 or lsm6ds33, not '%1'").arg(sensor);
     }
-    if (sensor == QLatin1String("lsm6ds33")) {
-        if (mag) {
-            error = tr("--sensor lsm6ds33: the LSM6DS33 has no magnetometer; use lis3mdl or bno055 for mag");
-            return {};
-        }
-        return engine::streams::kLsmGyr;
-    }
-    if (sensor == QLatin1String("bno055")) {
-        return mag ? engine::streams::kBnoMag : engine::streams::kBnoGyr;
-    }
-    error = tr("--sensor must be lis3mdl, bno055 or lsm6ds33, not '%1'").arg(sensor);
     return {};
-}
-
-QString sensorOf(const std::string& stream) {
-    const auto dot = stream.find('.');
-    return qs(stream.substr(0, dot));
-}
-
-QJsonObject magJson(const engine::MagFitResult& r, const QString& file, const std::string& stream,
-                    const std::string& unit) {
-    QJsonArray ca;
-    for (uint8_t i = 0; i < 3; ++i) {
-        ca.append(QJsonArray{r.calibration.ca(i, 0), r.calibration.ca(i, 1), r.calibration.ca(i, 2)});
-    }
-    QJsonArray quadric;
-    for (double c : r.quadric) {
-        quadric.append(c);
-    }
-    QJsonObject o;
-    o[QStringLiteral("kind")] = QStringLiteral("mag");
-    o[QStringLiteral("file")] = file;
-    o[QStringLiteral("sensor")] = sensorOf(stream);
-    o[QStringLiteral("stream")] = qs(stream);
-    o[QStringLiteral("unit")] = qs(unit);
-    o[QStringLiteral("Ca")] = ca;
-    o[QStringLiteral("Cb")] = array(r.calibration.cb);
-    o[QStringLiteral("residual")] = r.calibration.residual;
-    o[QStringLiteral("residual_max")] = r.residualMax;
-    o[QStringLiteral("samples")] = static_cast<qint64>(r.samples);
-    o[QStringLiteral("skipped_invalid")] = static_cast<qint64>(r.skippedInvalid);
-    o[QStringLiteral("coverage")] = r.coverage.fraction;
-    o[QStringLiteral("coverage_regions")] = static_cast<qint64>(r.coverage.regions);
-    o[QStringLiteral("coverage_regions_hit")] = static_cast<qint64>(r.coverage.regionsHit);
-    o[QStringLiteral("largest_gap_deg")] = r.coverage.largestGapDeg;
-    o[QStringLiteral("largest_gap_direction")] = array(r.coverage.largestGapCentre);
-    o[QStringLiteral("field_radius")] = r.fieldRadius;
-    o[QStringLiteral("quadric")] = quadric;
-    o[QStringLiteral("warnings")] = strings(r.warnings);
-    return o;
 }
 
 void magSummary(QTextStream& out, const engine::MagFitResult& r, const QString& file, const std::string& stream,
@@ -153,71 +102,6 @@ void magSummary(QTextStream& out, const engine::MagFitResult& r, const QString& 
     for (const std::string& w : r.warnings) {
         out << tr("Warning: %1").arg(qs(w)) << "\n";
     }
-}
-
-QJsonObject gyroJson(const engine::GyroFitResult& r, const QString& file) {
-    QJsonObject o;
-    o[QStringLiteral("kind")] = QStringLiteral("gyro");
-    o[QStringLiteral("file")] = file;
-    o[QStringLiteral("sensor")] = sensorOf(r.stream);
-    o[QStringLiteral("stream")] = qs(r.stream);
-    o[QStringLiteral("unit")] = qs(r.unit);
-    o[QStringLiteral("bias")] = array(r.calibration.bias);
-    o[QStringLiteral("bias_ci95")] = array(r.biasCi95);
-    o[QStringLiteral("bias_source")] = r.biasFromRest ? QStringLiteral("rest") : QStringLiteral("fit_offset");
-    o[QStringLiteral("rest_samples")] = static_cast<qint64>(r.restSamples);
-    o[QStringLiteral("gain")] = array(r.calibration.gain);
-    o[QStringLiteral("gain_ci95")] = array(r.gainCi95);
-    o[QStringLiteral("gain_measured")] = QJsonArray{r.gainKnown[0], r.gainKnown[1], r.gainKnown[2]};
-    o[QStringLiteral("axis")] = QString::fromLatin1(axisName(r.axis));
-    o[QStringLiteral("axis_sign")] = r.axisSign;
-    o[QStringLiteral("axis_detected")] = r.axisDetected;
-    o[QStringLiteral("motor")] = r.motor == core::motion::Motor::Base ? QStringLiteral("base") : QStringLiteral("top");
-    QJsonArray fits;
-    for (uint8_t a = 0; a < 3; ++a) {
-        const engine::LineFit& f = r.fits[a];
-        fits.append(QJsonObject{{QStringLiteral("axis"), QString::fromLatin1(axisName(a))},
-                                {QStringLiteral("slope"), number(f.slope)},
-                                {QStringLiteral("slope_ci95"), number(f.slopeCi95)},
-                                {QStringLiteral("offset"), number(f.offset)},
-                                {QStringLiteral("offset_ci95"), number(f.offsetCi95)},
-                                {QStringLiteral("residual_std"), number(f.residualStd)},
-                                {QStringLiteral("r_squared"), number(f.rSquared)},
-                                {QStringLiteral("points"), static_cast<qint64>(f.points)}});
-    }
-    o[QStringLiteral("fits")] = fits;
-    QJsonArray windows;
-    for (const engine::GyroWindow& w : r.windows) {
-        windows.append(QJsonObject{{QStringLiteral("command"), w.command},
-                                   {QStringLiteral("rest"), w.rest},
-                                   {QStringLiteral("commanded_dps"), w.commandedDps},
-                                   {QStringLiteral("start_s"), w.start},
-                                   {QStringLiteral("end_s"), w.end},
-                                   {QStringLiteral("samples"), static_cast<qint64>(w.samples)},
-                                   {QStringLiteral("mean"), array(w.mean)},
-                                   {QStringLiteral("std"), array(w.stdDev)}});
-    }
-    o[QStringLiteral("windows")] = windows;
-    o[QStringLiteral("ramp_acceleration_dps2")] = number(r.rampAccelerationDps2);
-    o[QStringLiteral("ramp_acceleration_ci95")] = number(r.rampAccelerationCi95);
-    o[QStringLiteral("ramp_acceleration_raw_dps2")] = number(r.rampAccelerationRawDps2);
-    o[QStringLiteral("ramp_acceleration_raw_ci95")] = number(r.rampAccelerationRawCi95);
-    QJsonArray ramps;
-    for (const engine::GyroRamp& p : r.ramps) {
-        ramps.append(QJsonObject{{QStringLiteral("command"), p.command},
-                                 {QStringLiteral("accelerating"), p.accelerating},
-                                 {QStringLiteral("start_s"), p.start},
-                                 {QStringLiteral("end_s"), p.end},
-                                 {QStringLiteral("samples"), static_cast<qint64>(p.samples)},
-                                 {QStringLiteral("slope_dps2"), number(p.slopeDps2)}});
-    }
-    o[QStringLiteral("ramps")] = ramps;
-    o[QStringLiteral("time_offset_s")] = r.timeOffsetS;
-    o[QStringLiteral("clock_ratio")] = r.clockRatio;
-    o[QStringLiteral("correlation")] = r.correlation;
-    o[QStringLiteral("samples")] = static_cast<qint64>(r.samples);
-    o[QStringLiteral("warnings")] = strings(r.warnings);
-    return o;
 }
 
 void gyroSummary(QTextStream& out, const engine::GyroFitResult& r, const QString& file) {
@@ -358,13 +242,13 @@ int runCalibrate(const QStringList& arguments, Io& io) {
             options.coverageRegions = regions;
             const engine::MagFitResult result = engine::fitMagCalibration(recording, stream, options);
             const std::string unit = recording.stream(stream)->unit;
-            json = magJson(result, file, stream, unit);
+            json = engine::magCalibrationJson(result, file, stream, unit);
             if (!jsonToStdout) {
                 magSummary(io.out, result, file, stream, unit);
             }
         } else {
             const engine::GyroFitResult result = engine::fitGyroSpeedSteps(recording, stream, gyroOptions);
-            json = gyroJson(result, file);
+            json = engine::gyroCalibrationJson(result, file);
             if (!jsonToStdout) {
                 gyroSummary(io.out, result, file);
             }

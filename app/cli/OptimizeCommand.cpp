@@ -10,6 +10,7 @@
 #include "engine/opt/GeneticAlgorithm.hpp"
 #include "engine/opt/GridSearch.hpp"
 #include "engine/opt/NloptMinimize.hpp"
+#include "engine/opt/OptimizationDefaults.hpp"
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
@@ -29,20 +30,6 @@ namespace {
 
 QString tr(const char* text) { return QCoreApplication::translate("rimu", text); }
 
-/// The one parameter a grid tunes when --param is not given (the dissertation's brute-force parameters).
-std::string defaultGridParameter(const std::string& filter) {
-    if (filter == "madgwick") {
-        return "madgwick.beta";
-    }
-    if (filter == "mahony") {
-        return "mahony.kp";
-    }
-    if (filter == "cf") {
-        return "cf.crossover";
-    }
-    return {};
-}
-
 /// "NAME:LO:HI" → one dimension of a search box.
 void addBoxParameter(const QString& spec, engine::ParameterSpace& space) {
     const QStringList parts = spec.split(QLatin1Char(':'));
@@ -60,14 +47,8 @@ void addBoxParameter(const QString& spec, engine::ParameterSpace& space) {
 
 /// Search boxes of the multi-parameter filters when no --param is given.
 engine::ParameterSpace defaultBox(const std::string& filter) {
-    if (filter == "mekf") {
-        return engine::dissertationMekfSpace();
-    }
-    if (filter == "vqf") {
-        return engine::ParameterSpace{{"vqf.tau_acc", "vqf.tau_mag"}, {0.3, 1.0}, {30.0, 100.0}};
-    }
-    if (filter == "mahony") {
-        return engine::ParameterSpace{{"mahony.kp", "mahony.ki"}, {0.01, 0.0}, {5.0, 0.5}};
+    if (std::optional<engine::ParameterSpace> box = engine::defaultMultiParameterBox(filter)) {
+        return *box;
     }
     throw engine::InputError(
         tr("--param is required for filter '%1' with this method").arg(QString::fromStdString(filter)).toStdString());
@@ -171,23 +152,24 @@ int runOptimize(const QStringList& arguments, Io& io) {
         std::vector<std::string> names;
         std::function<double(double)> transform = [](double v) { return v; };
         engine::OptimizationResult result;
-        const auto costOf = [&](const std::vector<PreparedRecording>& set, const std::vector<double>& x) {
+        const engine::JigCost jigCost = cost == QLatin1String("kte") ? engine::JigCost::Kte : engine::JigCost::Rmse;
+        const auto evaluations = [](const std::vector<PreparedRecording>& set) {
+            std::vector<const engine::JigEvaluation*> runs;
+            for (const PreparedRecording& r : set) {
+                runs.push_back(r.evaluation.get());
+            }
+            return runs;
+        };
+        const std::vector<const engine::JigEvaluation*> trainRuns = evaluations(train);
+        const std::vector<const engine::JigEvaluation*> validateRuns = evaluations(validate);
+        const auto costOf = [&](const std::vector<const engine::JigEvaluation*>& set, const std::vector<double>& x) {
             engine::ParameterSet overrides;
             for (size_t k = 0; k < names.size(); ++k) {
                 overrides[names[k]] = names.size() == 1 ? transform(x[k]) : x[k];
             }
-            double sum = 0.0;
-            for (const PreparedRecording& r : set) {
-                try {
-                    const engine::FilterEvaluation e = r.evaluation->evaluate(filter, overrides);
-                    sum += cost == QLatin1String("kte") ? e.metrics.meanKte : e.metrics.meanRmse;
-                } catch (const engine::InputError&) {
-                    return std::numeric_limits<double>::quiet_NaN();  // out of range: a divergent individual
-                }
-            }
-            return sum / static_cast<double>(set.size());
+            return engine::meanJigCost(set, filter, overrides, jigCost);  // NaN out of range: a divergent individual
         };
-        const engine::CostFunction trainCost = [&](const std::vector<double>& x) { return costOf(train, x); };
+        const engine::CostFunction trainCost = [&](const std::vector<double>& x) { return costOf(trainRuns, x); };
         int lastReported = -1;
         const engine::ProgressCallback progress = [&](const engine::OptimizationProgress& p) {
             const int percent = p.total > 0 ? 100 * p.evaluations / p.total : 0;
@@ -206,7 +188,7 @@ int runOptimize(const QStringList& arguments, Io& io) {
 
         if (method == QLatin1String("grid")) {
             const std::string name =
-                parser.isSet(paramOpt) ? parser.value(paramOpt).toStdString() : defaultGridParameter(filter);
+                parser.isSet(paramOpt) ? parser.value(paramOpt).toStdString() : engine::defaultGridParameter(filter);
             if (name.empty()) {
                 throw engine::InputError(tr("--param NAME is required for a grid over filter '%1'")
                                              .arg(QString::fromStdString(filter))
@@ -282,7 +264,7 @@ int runOptimize(const QStringList& arguments, Io& io) {
         doc.insert(QStringLiteral("stop_reason"), QString::fromStdString(result.stopReason));
         double validationCost = std::numeric_limits<double>::quiet_NaN();
         if (!validate.empty() && !result.best.empty()) {
-            validationCost = costOf(validate, result.best);
+            validationCost = costOf(validateRuns, result.best);
             doc.insert(
                 QStringLiteral("validation"),
                 QJsonObject{{QStringLiteral("recordings"), QJsonArray::fromStringList(parser.values(validateOpt))},

@@ -1027,7 +1027,9 @@ Recording importMatExport(const std::string& path) {
         fail(QCoreApplication::translate("rimu", "%1: variable recording is missing or not a struct").arg(q(path)));
     }
     r.name = detail::toText(structField(rec.get(), "name", path, "recording"), path, "recording.name");
-    r.path = detail::toText(structField(rec.get(), "path", path, "recording"), path, "recording.path");
+    // The exporter stores the path it exported from; the recording read here comes from `path` (Export.hpp).
+    (void)detail::toText(structField(rec.get(), "path", path, "recording"), path, "recording.path");
+    r.path = path;
     r.kind =
         kindFromName(detail::toText(structField(rec.get(), "kind", path, "recording"), path, "recording.kind"), path);
     r.labScaling = scalingFromName(

@@ -2,7 +2,7 @@
 # Calibration: unit tests on synthetic data (always on), the lab's recordings through the test reader (skipped when
 # the shared datasets are absent), and the `rimu calibrate` command on generated and on shared recordings.
 rimu_add_test(NAME CalibTest GTEST
-  SOURCES StatisticsTest.cpp SphereCoverageTest.cpp MagFitTest.cpp GyroFitTest.cpp GyroSim.hpp
+  SOURCES StatisticsTest.cpp SphereCoverageTest.cpp MagFitTest.cpp GyroFitTest.cpp GyroSim.hpp CalibrationJsonTest.cpp
   LIBS rimu::engine rimu_test_support LABELS unit)
 rimu_add_test(NAME AlignmentTest GTEST SOURCES AlignmentTest.cpp TimeSyncTest.cpp OffsetTest.cpp OffsetSim.hpp
   LIBS rimu::engine rimu::sim rimu_test_support LABELS unit)

@@ -190,6 +190,18 @@ TEST(Export, MatRoundTripIsExact) {
     EXPECT_TRUE(mat.structField("lis3mdl_mag", "t").has_value());
 }
 
+TEST(Export, MatImportPathIsTheFileRead) {
+    // The exporter stores the path the recording came from; reading the export back names the file read, as
+    // Recording::path promises, so that every later message names the file the user chose.
+    ScratchDir dir;
+    Recording original = richRecording();
+    original.path = "/data/slow_range_data.mat";
+    const std::string out = dir.file("copy of export.mat");
+    exportMat(original, out);
+    EXPECT_EQ(importMatExport(out).path, out);
+    EXPECT_EQ(loadRecording(out).path, out);
+}
+
 TEST(Export, SingleStreamFileReadsOnItsOwnInSi) {
     ScratchDir dir;
     const Recording original = richRecording();
