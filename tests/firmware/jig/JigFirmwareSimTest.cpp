@@ -506,13 +506,17 @@ protected:
         // Replies: 'S' at "St" (before command 0 starts), 'N' at each further command start, 'E' at the end.
         const auto replies = decodeReplies(sim(), replyFrom);
         std::vector<Decoded> sne;
+        uint32_t limitReplies = 0;
         for (const Decoded& d : replies) {
             if (d.kind == cp::JigReply::Start || d.kind == cp::JigReply::Next || d.kind == cp::JigReply::End) {
                 sne.push_back(d);
-            } else if (d.kind != cp::JigReply::Unrecognised) {
+            } else if (d.kind == cp::JigReply::BaseLimit) {
+                ++limitReplies;  // the host decodes the addition as its own reply
+            } else {
                 ADD_FAILURE() << name << ": unexpected reply " << int(d.kind);
             }
         }
+        EXPECT_EQ(limitReplies, x.limitReports) << name << ": decoded limit reports";
         EXPECT_EQ(sne.size(), commands.size() + 1) << name << ": replies";
         if (sne.size() == commands.size() + 1) {
             EXPECT_EQ(sne[0].kind, cp::JigReply::Start);
