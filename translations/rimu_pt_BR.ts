@@ -252,8 +252,8 @@
         <translation>Parando…</translation>
     </message>
     <message>
-        <source>Starting the live run of '%1'…</source>
-        <translation>Iniciando a execução ao vivo de '%1'…</translation>
+        <source>Starting the live run of &apos;%1&apos;…</source>
+        <translation>Iniciando a execução ao vivo de &apos;%1&apos;…</translation>
     </message>
     <message>
         <source>Failed.</source>
@@ -428,7 +428,10 @@
     </message>
     <message numerus="yes">
         <source>%n device(s) found</source>
-        <translation><numerusform>%n dispositivo encontrado</numerusform><numerusform>%n dispositivos encontrados</numerusform></translation>
+        <translation>
+            <numerusform>%n dispositivo encontrado</numerusform>
+            <numerusform>%n dispositivos encontrados</numerusform>
+        </translation>
     </message>
     <message>
         <source>search failed: %1</source>
@@ -672,7 +675,7 @@
         <translation>a partir de %1 amostras em repouso</translation>
     </message>
     <message>
-        <source>from the fit's offset: the run has no rest</source>
+        <source>from the fit&apos;s offset: the run has no rest</source>
         <translation>a partir do deslocamento do ajuste: a execução não tem repouso</translation>
     </message>
     <message>
@@ -1309,7 +1312,10 @@ A bancada de testes de 2 GdL e a placa de IMU redundante RIMU: perfis, dados ao 
     </message>
     <message numerus="yes">
         <source>%1: %n parameter(s) applied to the live filter</source>
-        <translation><numerusform>%1: %n parâmetro aplicado ao filtro ao vivo</numerusform><numerusform>%1: %n parâmetros aplicados ao filtro ao vivo</numerusform></translation>
+        <translation>
+            <numerusform>%1: %n parâmetro aplicado ao filtro ao vivo</numerusform>
+            <numerusform>%1: %n parâmetros aplicados ao filtro ao vivo</numerusform>
+        </translation>
     </message>
     <message>
         <source>RIMU: recording, %1 Hz</source>
@@ -1398,7 +1404,7 @@ A bancada de testes de 2 GdL e a placa de IMU redundante RIMU: perfis, dados ao 
         <translation>Otimização de parâmetros: método</translation>
     </message>
     <message>
-        <source>The exhaustive grid of BruteFit.m for the one-parameter filters, the dissertation's genetic algorithm for the MEKF, or a local NLopt search.</source>
+        <source>The exhaustive grid of BruteFit.m for the one-parameter filters, the dissertation&apos;s genetic algorithm for the MEKF, or a local NLopt search.</source>
         <translation>A grade exaustiva de BruteFit.m para os filtros de um parâmetro, o algoritmo genético da dissertação para o MEKF ou uma busca local do NLopt.</translation>
     </message>
     <message>
@@ -1422,7 +1428,7 @@ A bancada de testes de 2 GdL e a placa de IMU redundante RIMU: perfis, dados ao 
         <translation>Método:</translation>
     </message>
     <message>
-        <source>0.01:0.01:3 (the dissertation's; CF crossover i/3 − 0.001)</source>
+        <source>0.01:0.01:3 (the dissertation&apos;s; CF crossover i/3 − 0.001)</source>
         <translation>0.01:0.01:3 (o da dissertação; cruzamento do CF i/3 − 0,001)</translation>
     </message>
     <message>
@@ -1572,7 +1578,7 @@ A bancada de testes de 2 GdL e a placa de IMU redundante RIMU: perfis, dados ao 
         <translation>Otimização de parâmetros: em execução</translation>
     </message>
     <message>
-        <source>Every evaluation's cost as it arrives and the best so far; Cancel stops the search and keeps the best point found.</source>
+        <source>Every evaluation&apos;s cost as it arrives and the best so far; Cancel stops the search and keeps the best point found.</source>
         <translation>O custo de cada avaliação à medida que chega e o melhor até agora; Cancelar interrompe a busca e mantém o melhor ponto encontrado.</translation>
     </message>
     <message>
@@ -1615,8 +1621,8 @@ A bancada de testes de 2 GdL e a placa de IMU redundante RIMU: perfis, dados ao 
         <translation>Otimização de parâmetros</translation>
     </message>
     <message>
-        <source>filter '%1' has no default search box; choose another filter or method</source>
-        <translation>o filtro '%1' não tem região de busca padrão; escolha outro filtro ou método</translation>
+        <source>filter &apos;%1&apos; has no default search box; choose another filter or method</source>
+        <translation>o filtro &apos;%1&apos; não tem região de busca padrão; escolha outro filtro ou método</translation>
     </message>
     <message>
         <source>no training recording chosen</source>
@@ -1635,12 +1641,12 @@ A bancada de testes de 2 GdL e a placa de IMU redundante RIMU: perfis, dados ao 
         <translation>%1 no cenário %2</translation>
     </message>
     <message>
-        <source>the grid tunes one parameter (madgwick, mahony, cf); use ga or nlopt for '%1'</source>
-        <translation>a grade ajusta um parâmetro (madgwick, mahony, cf); use ga ou nlopt para '%1'</translation>
+        <source>the grid tunes one parameter (madgwick, mahony, cf); use ga or nlopt for &apos;%1&apos;</source>
+        <translation>a grade ajusta um parâmetro (madgwick, mahony, cf); use ga ou nlopt para &apos;%1&apos;</translation>
     </message>
     <message>
-        <source>method '%1' is not grid, ga or nlopt</source>
-        <translation>o método '%1' não é grid, ga nem nlopt</translation>
+        <source>method &apos;%1&apos; is not grid, ga or nlopt</source>
+        <translation>o método &apos;%1&apos; não é grid, ga nem nlopt</translation>
     </message>
     <message>
         <source>Add…</source>
@@ -1706,8 +1712,8 @@ A bancada de testes de 2 GdL e a placa de IMU redundante RIMU: perfis, dados ao 
         <translation>Tabela</translation>
     </message>
     <message>
-        <source>// JavaScript: move(base°, base°/s, top°, top°/s), wait(ms), repeat(n, fn), random({preset: "slow"}), template("yaw-steps") …</source>
-        <translation>// JavaScript: move(base°, base°/s, topo°, topo°/s), wait(ms), repeat(n, fn), random({preset: "slow"}), template("yaw-steps") …</translation>
+        <source>// JavaScript: move(base°, base°/s, top°, top°/s), wait(ms), repeat(n, fn), random({preset: &quot;slow&quot;}), template(&quot;yaw-steps&quot;) …</source>
+        <translation>// JavaScript: move(base°, base°/s, topo°, topo°/s), wait(ms), repeat(n, fn), random({preset: &quot;slow&quot;}), template(&quot;yaw-steps&quot;) …</translation>
     </message>
     <message>
         <source>Apply script (Ctrl+Return)</source>
@@ -1779,7 +1785,10 @@ A bancada de testes de 2 GdL e a placa de IMU redundante RIMU: perfis, dados ao 
     </message>
     <message numerus="yes">
         <source>The profile is valid: %n command(s).</source>
-        <translation><numerusform>O perfil é válido: %n comando.</numerusform><numerusform>O perfil é válido: %n comandos.</numerusform></translation>
+        <translation>
+            <numerusform>O perfil é válido: %n comando.</numerusform>
+            <numerusform>O perfil é válido: %n comandos.</numerusform>
+        </translation>
     </message>
     <message>
         <source>No preview: the profile has errors.</source>
@@ -1787,7 +1796,10 @@ A bancada de testes de 2 GdL e a placa de IMU redundante RIMU: perfis, dados ao 
     </message>
     <message numerus="yes">
         <source>Total duration %1 s (%n command(s)); ends at base %2°, top %3°</source>
-        <translation><numerusform>Duração total %1 s (%n comando); termina com a base em %2° e o topo em %3°</numerusform><numerusform>Duração total %1 s (%n comandos); termina com a base em %2° e o topo em %3°</numerusform></translation>
+        <translation>
+            <numerusform>Duração total %1 s (%n comando); termina com a base em %2° e o topo em %3°</numerusform>
+            <numerusform>Duração total %1 s (%n comandos); termina com a base em %2° e o topo em %3°</numerusform>
+        </translation>
     </message>
     <message>
         <source>Open profile</source>
@@ -1947,7 +1959,7 @@ A bancada de testes de 2 GdL e a placa de IMU redundante RIMU: perfis, dados ao 
         <translation>perfil da dissertação</translation>
     </message>
     <message>
-        <source>Evaluation method: the dissertation's pipeline exactly, or with its quirks fixed</source>
+        <source>Evaluation method: the dissertation&apos;s pipeline exactly, or with its quirks fixed</source>
         <translation>Método de avaliação: o processamento da dissertação exatamente, ou com suas peculiaridades corrigidas</translation>
     </message>
     <message>
@@ -2088,7 +2100,10 @@ A bancada de testes de 2 GdL e a placa de IMU redundante RIMU: perfis, dados ao 
     </message>
     <message numerus="yes">
         <source>%1: %n filter(s) evaluated with the %2 profile, scenario %3</source>
-        <translation><numerusform>%1: %n filtro avaliado com o perfil %2, cenário %3</numerusform><numerusform>%1: %n filtros avaliados com o perfil %2, cenário %3</numerusform></translation>
+        <translation>
+            <numerusform>%1: %n filtro avaliado com o perfil %2, cenário %3</numerusform>
+            <numerusform>%1: %n filtros avaliados com o perfil %2, cenário %3</numerusform>
+        </translation>
     </message>
     <message>
         <source>jig %1</source>
@@ -2112,7 +2127,10 @@ A bancada de testes de 2 GdL e a placa de IMU redundante RIMU: perfis, dados ao 
     </message>
     <message numerus="yes">
         <source>%n CSV file(s) written to %1</source>
-        <translation><numerusform>%n arquivo CSV gravado em %1</numerusform><numerusform>%n arquivos CSV gravados em %1</numerusform></translation>
+        <translation>
+            <numerusform>%n arquivo CSV gravado em %1</numerusform>
+            <numerusform>%n arquivos CSV gravados em %1</numerusform>
+        </translation>
     </message>
     <message>
         <source>written %1</source>
@@ -2305,7 +2323,7 @@ A bancada de testes de 2 GdL e a placa de IMU redundante RIMU: perfis, dados ao 
         <translation>Sincronização de tempo</translation>
     </message>
     <message>
-        <source>The jig's replies against the reconstructed command starts: one clock rate and offset fitted to all replies, and what is left of each command's timing.</source>
+        <source>The jig&apos;s replies against the reconstructed command starts: one clock rate and offset fitted to all replies, and what is left of each command&apos;s timing.</source>
         <translation>As respostas da bancada em função dos inícios de comando reconstruídos: uma taxa de relógio e um deslocamento ajustados a todas as respostas, e o que resta da temporização de cada comando.</translation>
     </message>
     <message>
@@ -2373,8 +2391,8 @@ A bancada de testes de 2 GdL e a placa de IMU redundante RIMU: perfis, dados ao 
         <translation>taxa %1, deslocamento %2 ms; ratio(2) %3</translation>
     </message>
     <message>
-        <source>'E' − 'S' measured %1 s, reconstructed %2 s</source>
-        <translation>'E' − 'S' medido %1 s, reconstruído %2 s</translation>
+        <source>&apos;E&apos; − &apos;S&apos; measured %1 s, reconstructed %2 s</source>
+        <translation>&apos;E&apos; − &apos;S&apos; medido %1 s, reconstruído %2 s</translation>
     </message>
     <message>
         <source>%1 ms σ of the replies about the fit; measured − nominal length %2 ± %3 ms</source>
@@ -2412,7 +2430,7 @@ A bancada de testes de 2 GdL e a placa de IMU redundante RIMU: perfis, dados ao 
         <translation>Sincronização de tempo: dados</translation>
     </message>
     <message>
-        <source>Any jig run with the jig's replies: a recorded session or a profile run now.</source>
+        <source>Any jig run with the jig&apos;s replies: a recorded session or a profile run now.</source>
         <translation>Qualquer execução da bancada com as respostas da bancada: uma sessão gravada ou um perfil executado agora.</translation>
     </message>
     <message>
