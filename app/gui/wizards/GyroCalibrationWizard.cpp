@@ -66,22 +66,13 @@ GyroResultPage::GyroResultPage(const WizardContext& ctx, SourcePage* source, QCo
         tr("Mean readings of the constant-speed and rest windows against the commanded speed; the gain is "
            "1/|slope| of the driven axis, the bias the mean at rest."));
     setFinalPage(true);
-    auto* values = new QGridLayout;
-    int row = 0;
-    const auto addValue = [&](const QString& caption, QLabel*& label, const QString& name) {
-        label = makeValueLabel(name, this);
-        label->setWordWrap(true);
-        values->addWidget(new QLabel(caption, this), row, 0);
-        values->addWidget(label, row, 1);
-        ++row;
-    };
-    addValue(tr("Bias (x, y, z), °/s:"), m_bias, QStringLiteral("biasValue"));
-    addValue(tr("Gain of the driven axis:"), m_gain, QStringLiteral("gainValue"));
-    addValue(tr("Driven:"), m_axis, QStringLiteral("axisValue"));
-    addValue(tr("Timing:"), m_timing, QStringLiteral("timingValue"));
-    addValue(tr("Jig acceleration:"), m_ramp, QStringLiteral("rampValue"));
-    values->setColumnStretch(1, 1);
-    resultsLayout()->addLayout(values);
+    ValueGrid values(this);
+    m_bias = values.add(tr("Bias (x, y, z), °/s:"), QStringLiteral("biasValue"), true);
+    m_gain = values.add(tr("Gain of the driven axis:"), QStringLiteral("gainValue"), true);
+    m_axis = values.add(tr("Driven:"), QStringLiteral("axisValue"), true);
+    m_timing = values.add(tr("Timing:"), QStringLiteral("timingValue"), true);
+    m_ramp = values.add(tr("Jig acceleration:"), QStringLiteral("rampValue"), true);
+    resultsLayout()->addLayout(values.layout());
     m_warnings = new QLabel(this);
     m_warnings->setObjectName(QStringLiteral("warningsLabel"));
     m_warnings->setWordWrap(true);

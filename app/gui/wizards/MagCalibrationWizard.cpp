@@ -141,21 +141,13 @@ MagResultPage::MagResultPage(const WizardContext& ctx, MagSourcePage* source, QW
            "trustworthy where the map is coloured."));
     setFinalPage(true);
 
-    auto* values = new QGridLayout;
-    int row = 0;
-    const auto addValue = [&](const QString& caption, QLabel*& label, const QString& name) {
-        label = makeValueLabel(name, this);
-        values->addWidget(new QLabel(caption, this), row, 0);
-        values->addWidget(label, row, 1);
-        ++row;
-    };
-    addValue(tr("Sphere coverage:"), m_coverage, QStringLiteral("coverageValue"));
-    addValue(tr("Largest gap:"), m_gap, QStringLiteral("gapValue"));
-    addValue(tr("Fit residual (RMS of |m_cal| − 1):"), m_residual, QStringLiteral("residualValue"));
-    addValue(tr("Samples:"), m_samples, QStringLiteral("samplesValue"));
-    addValue(tr("Ca, Cb:"), m_matrix, QStringLiteral("matrixValue"));
-    values->setColumnStretch(1, 1);
-    resultsLayout()->addLayout(values);
+    ValueGrid values(this);
+    m_coverage = values.add(tr("Sphere coverage:"), QStringLiteral("coverageValue"));
+    m_gap = values.add(tr("Largest gap:"), QStringLiteral("gapValue"));
+    m_residual = values.add(tr("Fit residual (RMS of |m_cal| − 1):"), QStringLiteral("residualValue"));
+    m_samples = values.add(tr("Samples:"), QStringLiteral("samplesValue"));
+    m_matrix = values.add(tr("Ca, Cb:"), QStringLiteral("matrixValue"));
+    resultsLayout()->addLayout(values.layout());
 
     auto* plots = new QHBoxLayout;
     m_map = makePlot(QStringLiteral("coverageMap"), this);

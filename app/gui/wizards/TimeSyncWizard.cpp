@@ -26,20 +26,12 @@ TimeSyncResultPage::TimeSyncResultPage(SourcePage* source, EvalOptionsWidget* op
         tr("The jig's replies against the reconstructed command starts: one clock rate and offset fitted "
            "to all replies, and what is left of each command's timing."));
     setFinalPage(true);
-    auto* values = new QGridLayout;
-    int row = 0;
-    const auto addValue = [&](const QString& caption, QLabel*& label, const QString& name) {
-        label = makeValueLabel(name, this);
-        values->addWidget(new QLabel(caption, this), row, 0);
-        values->addWidget(label, row, 1);
-        ++row;
-    };
-    addValue(tr("Lag of the estimate:"), m_lag, QStringLiteral("lagValue"));
-    addValue(tr("Reply clock:"), m_clock, QStringLiteral("clockValue"));
-    addValue(tr("Run length:"), m_totals, QStringLiteral("totalsValue"));
-    addValue(tr("Residual timing:"), m_residual, QStringLiteral("residualValue"));
-    values->setColumnStretch(1, 1);
-    resultsLayout()->addLayout(values);
+    ValueGrid values(this);
+    m_lag = values.add(tr("Lag of the estimate:"), QStringLiteral("lagValue"));
+    m_clock = values.add(tr("Reply clock:"), QStringLiteral("clockValue"));
+    m_totals = values.add(tr("Run length:"), QStringLiteral("totalsValue"));
+    m_residual = values.add(tr("Residual timing:"), QStringLiteral("residualValue"));
+    resultsLayout()->addLayout(values.layout());
     auto* split = new QSplitter(Qt::Vertical, this);
     m_plot = makePlot(QStringLiteral("timingPlot"), split);
     m_plot->xAxis->setLabel(tr("command"));

@@ -22,6 +22,7 @@
 #include <QFormLayout>
 #include <QFuture>
 #include <QFutureWatcher>
+#include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -692,6 +693,17 @@ QLabel* makeValueLabel(const QString& objectName, QWidget* parent) {
     f.setBold(true);
     label->setFont(f);
     label->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    return label;
+}
+
+ValueGrid::ValueGrid(QWidget* parent) : m_parent(parent), m_grid(new QGridLayout) { m_grid->setColumnStretch(1, 1); }
+
+QLabel* ValueGrid::add(const QString& caption, const QString& objectName, bool wrap) {
+    QLabel* label = makeValueLabel(objectName, m_parent);
+    label->setWordWrap(wrap);
+    m_grid->addWidget(new QLabel(caption, m_parent), m_row, 0);
+    m_grid->addWidget(label, m_row, 1);
+    ++m_row;
     return label;
 }
 

@@ -8,6 +8,8 @@
 #include "devices/profile/MotionProfile.hpp"
 #include "engine/eval/JigEvaluation.hpp"
 
+#include <QGridLayout>
+#include <QLabel>
 #include <QObject>
 #include <QPointer>
 #include <QString>
@@ -353,6 +355,22 @@ QVector<double> toQVector(const std::vector<double>& v);
 
 /// @brief A bold value label with an object name (tests read values by it).
 QLabel* makeValueLabel(const QString& objectName, QWidget* parent);
+
+/// @brief A two-column grid of captions and value labels, the value column stretching.
+class ValueGrid {
+public:
+    /// @param parent owner of the labels
+    explicit ValueGrid(QWidget* parent);
+    /// @brief Adds a row; returns its value label (see makeValueLabel), word-wrapped when `wrap`.
+    QLabel* add(const QString& caption, const QString& objectName, bool wrap = false);
+    /// @brief The layout, to add to a page (ownership passes with it).
+    QGridLayout* layout() const { return m_grid; }
+
+private:
+    QWidget* m_parent;
+    QGridLayout* m_grid;
+    int m_row = 0;
+};
 
 /// @brief The folder of the calibration files (the context's, or the working folder), created when missing.
 /// @param dir the context's calibrationDir
