@@ -142,8 +142,7 @@ std::vector<std::string> parseFilters(const QString& list, const std::vector<std
     return out;
 }
 
-bool writeJson(const QJsonDocument& doc, const QString& target, Io& io) {
-    const QByteArray bytes = doc.toJson(QJsonDocument::Indented);
+bool writeBytes(const QByteArray& bytes, const QString& target, Io& io) {
     if (target == QLatin1String("-")) {
         io.out << QString::fromUtf8(bytes);
         io.out.flush();
@@ -155,6 +154,10 @@ bool writeJson(const QJsonDocument& doc, const QString& target, Io& io) {
         return false;
     }
     return true;
+}
+
+bool writeJson(const QJsonDocument& doc, const QString& target, Io& io) {
+    return writeBytes(doc.toJson(QJsonDocument::Indented), target, io);
 }
 
 }  // namespace rimu::cli

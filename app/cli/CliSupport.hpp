@@ -67,6 +67,10 @@ QJsonObject paramsJson(const engine::ParameterSet& p);
 /// @brief Strings as a JSON array.
 QJsonArray strings(const std::vector<std::string>& list);
 
+/// @brief Writes `bytes` to `target`: "-" for stdout, otherwise atomically through a temporary file. Returns false
+/// (with a message on io.err) when the file cannot be written.
+bool writeBytes(const QByteArray& bytes, const QString& target, Io& io);
+
 /// @brief Writes `doc` to `target`: "-" for stdout, otherwise atomically through a temporary file, so that a failure
 /// never leaves a half-written output. Returns false (with a message on io.err) when the file cannot be written.
 bool writeJson(const QJsonDocument& doc, const QString& target, Io& io);

@@ -186,20 +186,6 @@ void printTable(const QString& path, const dv::MotionProfile& profile, const dv:
     }
 }
 
-bool writeBytes(const QByteArray& bytes, const QString& target, Io& io) {
-    if (target == QLatin1String("-")) {
-        io.out << QString::fromUtf8(bytes);
-        io.out.flush();
-        return true;
-    }
-    QSaveFile file(target);
-    if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit()) {
-        io.err << tr("rimu: cannot write %1: %2").arg(target, file.errorString()) << "\n";
-        return false;
-    }
-    return true;
-}
-
 int runPreview(const QStringList& arguments, Io& io) {
     QCommandLineParser parser;
     parser.setApplicationDescription(
