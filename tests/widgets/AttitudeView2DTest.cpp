@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The attitude view under the offscreen platform: the factory falls back to the 2D view, which renders the board and
 // changes with the quaternions; normalisation and ownership are safe.
+#include "ImageCompare.hpp"
 #include "widgets/attitude/AttitudeView.hpp"
 
 #include <QGuiApplication>
@@ -16,28 +17,8 @@ using rimu::widgets::AttitudeView;
 
 namespace {
 
-int distinctColours(const QImage& img) {
-    std::set<QRgb> colours;
-    for (int y = 0; y < img.height(); y += 2) {
-        for (int x = 0; x < img.width(); x += 2) {
-            colours.insert(img.pixel(x, y));
-        }
-    }
-    return static_cast<int>(colours.size());
-}
-
-int differingPixels(const QImage& a, const QImage& b) {
-    if (a.size() != b.size()) {
-        return a.width() * a.height();
-    }
-    int n = 0;
-    for (int y = 0; y < a.height(); ++y) {
-        for (int x = 0; x < a.width(); ++x) {
-            n += a.pixel(x, y) != b.pixel(x, y) ? 1 : 0;
-        }
-    }
-    return n;
-}
+using rimu::test::differingPixels;
+using rimu::test::distinctColours;
 
 }  // namespace
 

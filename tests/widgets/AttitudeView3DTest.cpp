@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The Qt 3D attitude view under Xvfb (Mesa): the factory makes the 3D view, which renders a non-blank frame that
 // changes with the estimate and with the reference ghost.
+#include "ImageCompare.hpp"
 #include "widgets/attitude/AttitudeView.hpp"
 
 #include <QGuiApplication>
@@ -16,28 +17,8 @@ using rimu::widgets::AttitudeView;
 
 namespace {
 
-int distinctColours(const QImage& img) {
-    std::set<QRgb> colours;
-    for (int y = 0; y < img.height(); y += 2) {
-        for (int x = 0; x < img.width(); x += 2) {
-            colours.insert(img.pixel(x, y));
-        }
-    }
-    return static_cast<int>(colours.size());
-}
-
-int differingPixels(const QImage& a, const QImage& b) {
-    if (a.size() != b.size()) {
-        return a.width() * a.height();
-    }
-    int n = 0;
-    for (int y = 0; y < a.height(); ++y) {
-        for (int x = 0; x < a.width(); ++x) {
-            n += a.pixel(x, y) != b.pixel(x, y) ? 1 : 0;
-        }
-    }
-    return n;
-}
+using rimu::test::differingPixels;
+using rimu::test::distinctColours;
 
 QImage frame(AttitudeView& view) { return view.grabFrame(10000).convertToFormat(QImage::Format_RGB32); }
 

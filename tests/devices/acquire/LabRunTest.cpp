@@ -2,6 +2,7 @@
 // The lab run against the simulated jig and RIMU on pseudo-terminals (real time, as with hardware): a short profile
 // is recorded completely and evaluates; a pulled cable and an abort keep what was received; a bad start leaves no
 // file behind.
+#include "AcquireTestSupport.hpp"
 #include "devices/acquire/LabRun.hpp"
 #include "devices/profile/MotionProfile.hpp"
 #include "devices/profile/ProfilePreview.hpp"
@@ -26,29 +27,13 @@
 
 namespace {
 
+std::string tempSession(const std::string& name) { return rimu::test::tempSession("rimu-labrun", name); }
+using rimu::test::shortProfile;
+
 using namespace rimu;
 using devices::LabRun;
 using devices::LabRunConfig;
 using devices::LabRunOutcome;
-
-std::string tempSession(const std::string& name) {
-    const auto dir = std::filesystem::temp_directory_path() / ("rimu-labrun-" + std::to_string(getpid()));
-    std::filesystem::create_directories(dir);
-    const auto p = dir / name;
-    std::filesystem::remove(p);
-    return p.string();
-}
-
-/// A short profile: both motors move, a wait, the base returns (about 3.5 s).
-std::vector<core::motion::JigCommand> shortProfile() {
-    devices::MotionProfile p;
-    p.commands.push_back(
-        devices::ProfileCommand::move(devices::MotorPart::move(90.0, 60.0), devices::MotorPart::move(-45.0, 45.0)));
-    p.commands.push_back(devices::ProfileCommand::wait(500.0));
-    p.commands.push_back(
-        devices::ProfileCommand::move(devices::MotorPart::move(-90.0, 60.0), devices::MotorPart::move(45.0, 45.0)));
-    return devices::toJigCommands(p);
-}
 
 devices::sim::SimLabParams labParams(bool framedRimu) {
     devices::sim::SimLabParams p;

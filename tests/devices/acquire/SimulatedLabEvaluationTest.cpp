@@ -3,6 +3,7 @@
 // by the lab run in real time (about 80 s, label slow) and evaluated like a lab file. The filters' errors must be of
 // the order of the real slow-range recording's (1.2–2.1° mean KTE with the default profile): not zero (the models
 // have errors), not diverged.
+#include "AcquireTestSupport.hpp"
 #include "devices/acquire/LabRun.hpp"
 #include "devices/profile/MotionProfile.hpp"
 #include "devices/profile/ProfileJson.hpp"
@@ -54,19 +55,7 @@ TEST(SimulatedLab, SlowRangeEvaluatesLikeTheRealRecording) {
     EXPECT_EQ(result.slips, 0u);
 
     const engine::Recording rec = engine::loadRecording(session);
-    for (const uint8_t scenario : {uint8_t{1}, uint8_t{6}}) {
-        engine::JigEvalOptions options;
-        options.profile = engine::EvalProfile::Default;
-        options.scenario = scenario;  // the BNO055 magnetometer: the simulated LIS3MDL has no calibration file
-        const engine::JigEvaluation eval(rec, options);
-        for (const char* filter : {"bno", "madgwick", "mahony", "mekf", "vqf"}) {
-            const auto e = eval.evaluate(filter);
-            std::printf("scenario %u %-9s mean KTE %.3f  mean RMSE %.3f  lag %d\n", scenario, filter, e.metrics.meanKte,
-                        e.metrics.meanRmse, e.lag);
-            EXPECT_GT(e.metrics.meanKte, 0.1) << filter;
-            EXPECT_LT(e.metrics.meanKte, 3.5) << filter;
-        }
-    }
+    rimu::test::expectRealisticErrors(rec);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The lab run in simulated time (runSimulatedLab): the same session as LabRun over ptys, for both RIMU protocols, in
 // a fraction of the real time; and the slow-range profile through it, evaluated like the real recording.
+#include "AcquireTestSupport.hpp"
 #include "devices/acquire/SimulatedLabRun.hpp"
 #include "devices/profile/MotionProfile.hpp"
 #include "devices/profile/ProfileJson.hpp"
@@ -25,25 +26,10 @@
 
 namespace {
 
+std::string tempSession(const std::string& name) { return rimu::test::tempSession("rimu-simlabrun", name); }
+using rimu::test::shortProfile;
+
 using namespace rimu;
-
-std::string tempSession(const std::string& name) {
-    const auto dir = std::filesystem::temp_directory_path() / ("rimu-simlabrun-" + std::to_string(getpid()));
-    std::filesystem::create_directories(dir);
-    const auto p = dir / name;
-    std::filesystem::remove(p);
-    return p.string();
-}
-
-std::vector<core::motion::JigCommand> shortProfile() {
-    devices::MotionProfile p;
-    p.commands.push_back(
-        devices::ProfileCommand::move(devices::MotorPart::move(90.0, 60.0), devices::MotorPart::move(-45.0, 45.0)));
-    p.commands.push_back(devices::ProfileCommand::wait(500.0));
-    p.commands.push_back(
-        devices::ProfileCommand::move(devices::MotorPart::move(-90.0, 60.0), devices::MotorPart::move(45.0, 45.0)));
-    return devices::toJigCommands(p);
-}
 
 struct Vec3Mean {
     double sx = 0.0, sy = 0.0, sz = 0.0;
@@ -155,19 +141,7 @@ TEST(SimulatedLabRunEvaluation, SlowRangeErrorsAreOfTheRealRecordingsOrder) {
         EXPECT_GT(sd / mean, 0.015);
     }
 
-    for (const uint8_t scenario : {uint8_t{1}, uint8_t{6}}) {
-        engine::JigEvalOptions options;
-        options.profile = engine::EvalProfile::Default;
-        options.scenario = scenario;
-        const engine::JigEvaluation eval(rec, options);
-        for (const char* filter : {"bno", "madgwick", "mahony", "mekf", "vqf"}) {
-            const auto e = eval.evaluate(filter);
-            std::printf("scenario %u %-9s mean KTE %.3f  mean RMSE %.3f  lag %d\n", scenario, filter, e.metrics.meanKte,
-                        e.metrics.meanRmse, e.lag);
-            EXPECT_GT(e.metrics.meanKte, 0.1) << filter;
-            EXPECT_LT(e.metrics.meanKte, 3.5) << filter;
-        }
-    }
+    rimu::test::expectRealisticErrors(rec);
 }
 
 }  // namespace
